@@ -1,0 +1,8 @@
+"""The one exception type the CLI turns into a one-line error and a non-zero exit."""
+
+
+class InputError(Exception):
+    """Bad user input: missing/malformed file, unknown id, impossible parameter.
+
+    The message must be one line and say what is wrong and where.
+    """
