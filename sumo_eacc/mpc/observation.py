@@ -14,7 +14,8 @@ class LeaderObs:
     """The vehicle ahead within sensor range.
 
     ``gap_m`` is bumper to bumper (SUMO's getLeader gap plus the follower's minGap).
-    ``future_speed_mps`` (length N+1, starting now) is given for PMPC (prescient) runs only.
+    ``future_speed_mps`` (sampled every control step dt, starting now; at least N+1 long when
+    given) is given for PMPC (prescient) runs only, e.g. when the lead replays a known profile.
     """
 
     vehicle_id: str
@@ -42,21 +43,34 @@ class BusStopAhead:
 class Observation:
     """The bus's state and preview at one control step.
 
-    ``grade_rad`` and ``speed_limit_mps`` are sampled at the predicted positions of the horizon
-    steps (length N); the co-simulation fills them from the route ahead.
-    ``dwell_remaining_s`` > 0 while the bus is standing at a stop serving its dwell.
+    The route ahead is a profile sampled by distance from the bus front:
+    ``profile_distance_m`` (increasing, starting at 0), ``profile_grade_rad`` and
+    ``profile_speed_limit_mps`` at those distances; the controller interpolates them at its own
+    predicted positions. ``dwell_remaining_s`` > 0 while the bus stands at a stop serving its dwell.
+    ``vehicle_id`` names the controlled bus (fleets run one controller per bus).
     """
 
     time_s: float
     speed_mps: float
     accel_mps2: float
-    grade_rad: np.ndarray
-    speed_limit_mps: np.ndarray
+    profile_distance_m: np.ndarray
+    profile_grade_rad: np.ndarray
+    profile_speed_limit_mps: np.ndarray
     leader: LeaderObs | None = None
     lights: tuple[LightAhead, ...] = field(default_factory=tuple)
     bus_stop: BusStopAhead | None = None
     dwell_remaining_s: float = 0.0
     min_speed_mps: float = 0.0
+    vehicle_id: str = ""
+    distance_m: float = 0.0
+
+    def grade_at(self, distance_ahead_m: np.ndarray) -> np.ndarray:
+        """Grade (rad) at distances ahead, held constant beyond the profile."""
+        return np.interp(distance_ahead_m, self.profile_distance_m, self.profile_grade_rad)
+
+    def speed_limit_at(self, distance_ahead_m: np.ndarray) -> np.ndarray:
+        """Speed limit (m/s) at distances ahead, held constant beyond the profile."""
+        return np.interp(distance_ahead_m, self.profile_distance_m, self.profile_speed_limit_mps)
 
 
 @dataclass(frozen=True)
