@@ -98,7 +98,10 @@ def strip_stamp(path: Path) -> None:
 
 
 def run(cmd: list[str], cwd: Path) -> None:
-    res = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
+    env = dict(os.environ)
+    env["SUMO_HOME"] = str(sumo_home())  # randomTrips finds duarouter through it
+    env["PATH"] = os.pathsep.join([str(Path(binary("netconvert")).parent), env.get("PATH", "")])
+    res = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, env=env)
     if res.returncode != 0:
         sys.stderr.write(res.stdout + res.stderr)
         raise SystemExit(f"failed: {' '.join(cmd)}")
@@ -507,13 +510,15 @@ BUILDERS = {
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("names", nargs="*", help=f"networks to build, of {', '.join(BUILDERS)} (default: all)")
+    ap.add_argument("--out", type=Path, default=NETWORKS,
+                    help="root folder to write <name>/ into (default: networks/ of this repository)")
     args = ap.parse_args(argv)
     unknown = [n for n in args.names if n not in BUILDERS]
     if unknown:
         ap.error(f"unknown network(s): {', '.join(unknown)}")
     for nm in args.names or list(BUILDERS):
-        print(f"building networks/{nm}")
-        BUILDERS[nm](NETWORKS / nm)
+        print(f"building {args.out / nm}")
+        BUILDERS[nm](args.out / nm)
     return 0
 
 
