@@ -351,3 +351,33 @@ def test_build_is_deterministic(tmp_path):
         assert built == committed, name
         for f in built:
             assert (tmp_path / name / f).read_bytes() == (NETWORKS / name / f).read_bytes(), f"{name}/{f}"
+
+
+@pytest.mark.sumo
+@pytest.mark.parametrize("name", FOLDERS)
+def test_default_driver_completes_within_until(name, tmp_path):
+    """With SUMO's own driver every default bus finishes its route (and serves its stops) well
+    before until_s, without collisions or teleports."""
+    import sumolib
+
+    sc = scenario(name)
+    folder = NETWORKS / name
+    trip, stops, stat = tmp_path / "trip.xml", tmp_path / "stops.xml", tmp_path / "stat.xml"
+    proc = subprocess.run(
+        [sumolib.checkBinary("sumo"), "-c", sc["scenario"]["sumocfg"], "--end", str(sc["scenario"]["until_s"]),
+         "--tripinfo-output", str(trip), "--stop-output", str(stops), "--no-warnings", "true",
+         "--statistic-output", str(stat)],
+        cwd=folder, capture_output=True, text=True, timeout=120,
+    )
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    st = ET.parse(stat).getroot()
+    assert st.find("safety").get("collisions") == "0"
+    assert st.find("teleports").get("total") == "0"
+    infos = {t.get("id"): t for t in ET.parse(trip).getroot().iter("tripinfo")}
+    served: dict[str, list[str]] = {}
+    for s in ET.parse(stops).getroot().iter("stopinfo"):
+        served.setdefault(s.get("id"), []).append(s.get("busStop"))
+    for bid in sc["bus"]["ids"]:
+        assert bid in infos, f"{bid} did not finish within until_s={sc['scenario']['until_s']}"
+        assert float(infos[bid].get("arrival")) < 0.5 * sc["scenario"]["until_s"]
+        assert served.get(bid, []) == sc["expect"]["bus_stops"], (bid, served.get(bid))
