@@ -1,0 +1,204 @@
+"""Backward quasi-static (QSS) fuel evaluation: speed, acceleration, grade → fuel.
+
+Per step: demand F = m_eq·a + F_r + F_g + F_a (exact ½ρAc_w v²); F > 0 is traction, F < 0 brake.
+Rules (see docs/deviations.md, "Vehicle and engine model"):
+
+- engine off → 0 g/s (a positive traction demand with the engine off is counted infeasible).
+- standstill (v ≈ 0 and a ≤ 0) → no rolling resistance; brakes hold any grade; engine on burns
+  the idle fuel (map at idle speed, zero torque).
+- engine on, F ≤ 0 while moving (coasting/braking) → the engine stays in the gear the rule
+  picks at zero torque (lowest feasible engine speed) and burns that speed's zero-torque fuel.
+  No overrun fuel cut-off is modeled; below the launch speed this is the idle fuel.
+- engine on, F > 0 → best-efficiency gear (launch slip in 1st gear, see ``gearbox``), fuel from
+  the map at that speed and torque.
+- a demand no gear can deliver (or a brake force above ``max_brake_force_N``) is counted in
+  ``infeasible`` and its fuel is evaluated at the full-load limit of the gear with the most
+  traction — not dropped.
+
+``step_fuel`` (one step, scalar, used by the co-simulation each control step) and
+``evaluate_trace`` (vectorized) share the same numpy core. No CVXPY here.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import InputError
+from .gearbox import best_gear, full_load_point
+from .model import BusModel
+from .resistance import aero_force_N, grade_force_N, rolling_force_N
+
+#: below this speed (m/s) and with a ≤ 0 the bus is at standstill
+STANDSTILL_MPS = 0.05
+#: accelerations beyond these bounds are not a bus (measurement glitch or unit error)
+MAX_ACCEL_MPS2 = 6.0
+MIN_ACCEL_MPS2 = -10.0
+
+
+@dataclass(frozen=True)
+class StepFuel:
+    fuel_g_s: float
+    gear: int  # 0-based; −1 at standstill or with the engine off
+    traction_N: float
+    brake_N: float
+    engine_speed_rad_s: float
+    torque_Nm: float
+    feasible: bool
+
+
+@dataclass(frozen=True)
+class TraceFuel:
+    """Per-step arrays (step k covers time_s[k] .. time_s[k+1]) and totals."""
+
+    time_s: np.ndarray
+    dt_s: np.ndarray
+    speed_mps: np.ndarray  # mean speed of the step
+    accel_mps2: np.ndarray
+    grade_rad: np.ndarray
+    engine_on: np.ndarray
+    traction_N: np.ndarray
+    brake_N: np.ndarray
+    gear: np.ndarray
+    engine_speed_rad_s: np.ndarray
+    torque_Nm: np.ndarray
+    fuel_g_s: np.ndarray
+    feasible: np.ndarray
+    standstill: np.ndarray
+    fuel_g: float
+    distance_km: float
+    duration_s: float
+    fuel_l_per_100km: float  # nan when the distance is 0
+    idle_fuel_g: float
+    infeasible_steps: int
+    fuel_density_g_per_L: float
+    reference_map: str
+
+    def totals(self) -> dict:
+        l100 = self.fuel_l_per_100km
+        return {
+            "distance_km": self.distance_km,
+            "duration_s": self.duration_s,
+            "fuel_g": self.fuel_g,
+            "fuel_l": self.fuel_g / self.fuel_density_g_per_L,
+            "fuel_l_per_100km": None if not np.isfinite(l100) else l100,
+            "idle_fuel_g": self.idle_fuel_g,
+            "infeasible_steps": self.infeasible_steps,
+            "steps": int(self.dt_s.size),
+            "reference_map": self.reference_map,
+        }
+
+
+def _core(model: BusModel, v, a, grade, engine_on):
+    p, e = model.params, model.engine
+    v = np.maximum(np.asarray(v, float), 0.0)
+    a = np.asarray(a, float)
+    grade = np.asarray(grade, float)
+    on = np.asarray(engine_on, bool)
+    v, a, grade, on = np.broadcast_arrays(v, a, grade, on)
+    standstill = (v < STANDSTILL_MPS) & (a <= 0.0)
+    demand = (p.equivalent_mass_kg * a + rolling_force_N(p, grade) + grade_force_N(p, grade) + aero_force_N(p, v))
+    demand = np.where(standstill, 0.0, demand)
+    traction = np.maximum(demand, 0.0)
+    # at standstill the brakes hold the bus on any grade
+    brake = np.where(standstill, np.abs(grade_force_N(p, grade)), np.maximum(-demand, 0.0))
+    g, op = best_gear(p, e, v, traction)
+    gi = np.clip(g, 0, None)
+    take = lambda arr: np.take_along_axis(arr, gi[None], axis=0)[0]  # noqa: E731
+    w = take(op.speed_rad_s)
+    T = take(op.torque_Nm)
+    fuel = take(op.fuel_g_s)
+    ok = g >= 0
+    # undeliverable traction → full-load limit of the strongest gear
+    if not np.all(ok):
+        gf, wf, Tf, _ = full_load_point(p, e, v)
+        g = np.where(ok, g, gf)
+        w = np.where(ok, w, wf)
+        T = np.where(ok, T, Tf)
+        fuel = np.where(ok, fuel, np.asarray(e.fuel_rate_g_s(wf, Tf)))
+    # standstill: idle
+    g = np.where(standstill, -1, g)
+    w = np.where(standstill, e.idle_speed_rad_s, w)
+    T = np.where(standstill, 0.0, T)
+    fuel = np.where(standstill, e.idle_fuel_g_s, fuel)
+    # engine off
+    feasible = ok & (brake <= p.max_brake_force_N) & (on | (traction <= 0.0))
+    fuel = np.where(on, fuel, 0.0)
+    g = np.where(on, g, -1)
+    w = np.where(on, w, 0.0)
+    T = np.where(on, T, 0.0)
+    return dict(traction=traction, brake=brake, gear=g.astype(int), w=w, T=T, fuel=fuel,
+                feasible=feasible, standstill=standstill)
+
+
+def step_fuel(model: BusModel, v_mps: float, a_mps2: float, grade_rad: float = 0.0, engine_on: bool = True) -> StepFuel:
+    """Fuel rate and operating point for one step (instantaneous speed and acceleration)."""
+    r = _core(model, float(v_mps), float(a_mps2), float(grade_rad), bool(engine_on))
+    return StepFuel(
+        fuel_g_s=float(r["fuel"]),
+        gear=int(r["gear"]),
+        traction_N=float(r["traction"]),
+        brake_N=float(r["brake"]),
+        engine_speed_rad_s=float(r["w"]),
+        torque_Nm=float(r["T"]),
+        feasible=bool(r["feasible"]),
+    )
+
+
+def _as_1d(name: str, x, n: int | None = None) -> np.ndarray:
+    try:
+        arr = np.asarray(x, dtype=float).ravel()
+    except (TypeError, ValueError):
+        raise InputError(f"{name} must be numbers") from None
+    if n is not None and arr.size != n:
+        raise InputError(f"{name} has {arr.size} values, expected {n}")
+    if not np.all(np.isfinite(arr)):
+        k = int(np.flatnonzero(~np.isfinite(arr))[0])
+        raise InputError(f"{name} has a missing or non-finite value at row {k + 1}")
+    return arr
+
+
+def evaluate_trace(model: BusModel, time_s, speed_mps, grade_rad=None, engine_on=None) -> TraceFuel:
+    """Fuel of a speed trace. Step k uses the mean speed and the mean acceleration of
+    [t_k, t_k+1], the grade and the engine state at t_k; distance is the trapezoid integral."""
+    t = _as_1d("time_s", time_s)
+    n = t.size
+    if n < 2:
+        raise InputError(f"a speed trace needs at least 2 samples, got {n}")
+    v = _as_1d("speed_mps", speed_mps, n)
+    if np.any(v < 0):
+        k = int(np.flatnonzero(v < 0)[0])
+        raise InputError(f"speed_mps is negative ({v[k]:g}) at row {k + 1}")
+    dt = np.diff(t)
+    if np.any(dt <= 0):
+        k = int(np.flatnonzero(dt <= 0)[0])
+        raise InputError(f"time_s is not strictly increasing at row {k + 2} ({t[k]:g} -> {t[k + 1]:g})")
+    grade = np.zeros(n) if grade_rad is None else _as_1d("grade_rad", grade_rad, n)
+    if np.any(np.abs(grade) > 0.35):
+        k = int(np.flatnonzero(np.abs(grade) > 0.35)[0])
+        raise InputError(f"grade {grade[k]:g} rad at row {k + 1} is beyond any road (|grade| > 0.35 rad)")
+    on = np.ones(n, bool) if engine_on is None else np.asarray(engine_on, bool).ravel()
+    if on.size != n:
+        raise InputError(f"engine_on has {on.size} values, expected {n}")
+    a = np.diff(v) / dt
+    bad = (a > MAX_ACCEL_MPS2) | (a < MIN_ACCEL_MPS2)
+    if np.any(bad):
+        k = int(np.flatnonzero(bad)[0])
+        raise InputError(f"impossible acceleration {a[k]:.2f} m/s² between rows {k + 1} and {k + 2} "
+                         f"(allowed {MIN_ACCEL_MPS2:g} .. {MAX_ACCEL_MPS2:g}); check units (m/s) and time stamps (s)")
+    vm = 0.5 * (v[1:] + v[:-1])
+    r = _core(model, vm, a, grade[:-1], on[:-1])
+    fuel_g = float(np.sum(r["fuel"] * dt))
+    dist_km = float(np.sum(vm * dt)) / 1e3
+    dens = model.engine.fuel_density_g_per_L
+    l100 = fuel_g / dens / dist_km * 100.0 if dist_km > 0 else float("nan")
+    idle_g = float(np.sum(np.where(r["standstill"], r["fuel"], 0.0) * dt))
+    return TraceFuel(
+        time_s=t[:-1], dt_s=dt, speed_mps=vm, accel_mps2=a, grade_rad=grade[:-1], engine_on=on[:-1],
+        traction_N=r["traction"], brake_N=r["brake"], gear=r["gear"], engine_speed_rad_s=r["w"],
+        torque_Nm=r["T"], fuel_g_s=r["fuel"], feasible=r["feasible"], standstill=r["standstill"],
+        fuel_g=fuel_g, distance_km=dist_km, duration_s=float(t[-1] - t[0]), fuel_l_per_100km=l100,
+        idle_fuel_g=idle_g, infeasible_steps=int(np.sum(~r["feasible"])),
+        fuel_density_g_per_L=dens, reference_map=model.engine.source,
+    )

@@ -1,0 +1,124 @@
+"""The assembled bus model: parameters, scaled engine, per-gear fits, aero linearization.
+
+``load_bus_model()`` builds once per process and per (parameters, engine-map source) and keeps
+the result in memory (the CVXPY fits take about a second; nothing is written to disk).
+"""
+
+from __future__ import annotations
+
+import threading
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .engine import EngineMap, advisor_map_dir, load_engine_map
+from .fit import GearFit, RegionGrid, fit_gears, region_grid
+from .gearbox import best_gear, gear_speed_limits_mps, launch_speed_mps
+from .params import BusParams
+from .resistance import AeroLinearization, aero_force_N, aero_linearization, rolling_force_N
+
+#: "light load" of gear_for_speed: flat-road resistance at v plus this gentle acceleration
+LIGHT_LOAD_ACCEL_MPS2 = 0.2
+
+
+@dataclass(eq=False)
+class BusModel:
+    params: BusParams
+    engine: EngineMap
+    gears: list[GearFit]
+    aero: AeroLinearization
+    grid: RegionGrid | None = field(default=None, repr=False)
+
+    @property
+    def launch_speed_mps(self) -> float:
+        return launch_speed_mps(self.params, self.engine)
+
+    def gear_speed_limits_mps(self, gear_index: int) -> tuple[float, float]:
+        return gear_speed_limits_mps(self.params, self.engine, gear_index)
+
+    def gear_for(self, v_mps: float, force_N: float) -> int:
+        """0-based gear with the best efficiency (lowest fuel) at (v, F_t); −1 if none feasible."""
+        g, _ = best_gear(self.params, self.engine, float(v_mps), float(force_N))
+        return int(g)
+
+    def gears_for(self, v_mps, force_N) -> np.ndarray:
+        """Vectorized :meth:`gear_for`."""
+        g, _ = best_gear(self.params, self.engine, v_mps, force_N)
+        return np.asarray(g, int)
+
+    def light_load_N(self, v_mps):
+        """Representative light traction at v: flat-road rolling + aero + m_eq·0.2 m/s²."""
+        p = self.params
+        return rolling_force_N(p, 0.0) + aero_force_N(p, v_mps) + p.equivalent_mass_kg * LIGHT_LOAD_ACCEL_MPS2
+
+    def gear_for_speed(self, v_mps: float) -> int:
+        """Gear the rule picks at light load (see :meth:`light_load_N`), for MPC horizon steps.
+
+        Always a valid 0-based gear: if none is feasible at that load (far above the top gear's
+        speed range), the highest gear whose speed range contains v, else the top gear.
+        """
+        v = max(float(v_mps), 0.0)
+        g = self.gear_for(v, float(self.light_load_N(v)))
+        if g >= 0:
+            return g
+        for gi in reversed(range(self.params.n_gears)):
+            lo, hi = self.gear_speed_limits_mps(gi)
+            if lo <= v <= hi:
+                return gi
+        return self.params.n_gears - 1 if v > 0 else 0
+
+    def summary(self) -> dict:
+        e = self.engine
+        bsfc, w_b, t_b = e.best_bsfc()
+        return {
+            "reference_map": e.source,
+            "reference_file": e.reference,
+            "max_torque_Nm": e.peak_torque_Nm,
+            "max_power_kW": e.max_power_kW(),
+            "min_bsfc_g_per_kWh": bsfc,
+            "min_bsfc_at_rpm": w_b * 30 / np.pi,
+            "min_bsfc_at_Nm": t_b,
+            "max_efficiency": e.max_efficiency(),
+            "idle_speed_rpm": e.idle_speed_rad_s * 30 / np.pi,
+            "max_speed_rpm": e.max_speed_rad_s * 30 / np.pi,
+            "idle_fuel_g_s": e.idle_fuel_g_s,
+            "torque_scale_f_T": e.torque_scale,
+            "speed_scale_f_w": e.speed_scale,
+            "lhv_J_per_g": e.lhv_J_per_g,
+            "fuel_density_g_per_L": e.fuel_density_g_per_L,
+            "launch_speed_mps": self.launch_speed_mps,
+            "mass_kg": self.params.mass_kg,
+            "aero": {"kind": self.aero.kind, "p1": self.aero.p1, "p2": self.aero.p2},
+            "gears": [g.to_dict() for g in self.gears],
+        }
+
+
+def build_bus_model(params: BusParams | None = None, aero_kind: str = "fitted") -> BusModel:
+    """Build without caching (engine map, region grid, CVXPY fits)."""
+    p = params or BusParams()
+    engine = load_engine_map(p)
+    grid = region_grid(p, engine)
+    gears = fit_gears(p, engine, grid)
+    return BusModel(p, engine, gears, aero_linearization(p, aero_kind), grid)
+
+
+_CACHE: dict = {}
+_LOCK = threading.Lock()
+
+
+def load_bus_model(params: BusParams | None = None, aero_kind: str = "fitted") -> BusModel:
+    """The bus model for ``params`` (default bus), built once per process and map source."""
+    p = params or BusParams()
+    base = advisor_map_dir()
+    key = (p, aero_kind, str(base) if base is not None else None)
+    with _LOCK:
+        model = _CACHE.get(key)
+        if model is None:
+            model = build_bus_model(p, aero_kind)
+            _CACHE[key] = model
+        return model
+
+
+def clear_cache() -> None:
+    with _LOCK:
+        _CACHE.clear()
