@@ -202,3 +202,101 @@ def evaluate_trace(model: BusModel, time_s, speed_mps, grade_rad=None, engine_on
         idle_fuel_g=idle_g, infeasible_steps=int(np.sum(~r["feasible"])),
         fuel_density_g_per_L=dens, reference_map=model.engine.source,
     )
+
+
+# --- cycle CSV -------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Cycle:
+    time_s: np.ndarray
+    speed_mps: np.ndarray
+    grade_rad: np.ndarray | None
+    source: str
+
+
+def _grade_to_rad(name: str, values: np.ndarray) -> np.ndarray:
+    """Grade column units by name: *_rad → rad, *_deg → degrees, *_percent/*_pct → %, else a
+    fraction rise/run (e.g. ``grade_decimal``)."""
+    low = name.lower()
+    if low.endswith("_rad"):
+        return values
+    if low.endswith("_deg"):
+        return np.radians(values)
+    if low.endswith(("_percent", "_pct", "%")):
+        return np.arctan(values / 100.0)
+    return np.arctan(values)
+
+
+def parse_cycle_csv(text: str, grade_column: str | None = None, source: str = "cycle") -> Cycle:
+    """Parse a speed-trace CSV (``time_s, speed_mps`` [, grade]); '#' lines are comments.
+
+    Raises InputError (one line) for anything that is not a usable trace; never another error.
+    """
+    import csv
+    import io
+
+    lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
+    if not lines:
+        raise InputError(f"{source}: no header and no data (only comments or empty)")
+    try:
+        rows = list(csv.reader(io.StringIO("\n".join(lines))))
+    except csv.Error as exc:
+        raise InputError(f"{source}: not a CSV file ({exc})") from None
+    header = [h.strip() for h in rows[0]]
+    need = ["time_s", "speed_mps"] + ([grade_column] if grade_column else [])
+    idx = {}
+    for name in need:
+        if name not in header:
+            raise InputError(f"{source}: no column {name!r} (columns: {', '.join(header)[:200]})")
+        idx[name] = header.index(name)
+    data = {name: [] for name in need}
+    for lineno, row in enumerate(rows[1:], start=2):
+        for name in need:
+            j = idx[name]
+            cell = row[j].strip() if j < len(row) else ""
+            try:
+                x = float(cell)
+            except ValueError:
+                raise InputError(f"{source}: data row {lineno - 1}: {name}={cell[:30]!r} is not a number") from None
+            if not np.isfinite(x):
+                raise InputError(f"{source}: data row {lineno - 1}: {name} is {cell[:30]!r} (missing or non-finite)")
+            data[name].append(x)
+    t = np.array(data["time_s"], float)
+    if t.size < 2:
+        raise InputError(f"{source}: needs at least 2 data rows, has {t.size}")
+    v = np.array(data["speed_mps"], float)
+    if np.any(v < 0):
+        k = int(np.flatnonzero(v < 0)[0])
+        raise InputError(f"{source}: data row {k + 1}: negative speed {v[k]:g} m/s")
+    dt = np.diff(t)
+    if np.any(dt <= 0):
+        k = int(np.flatnonzero(dt <= 0)[0])
+        raise InputError(f"{source}: data row {k + 2}: time_s does not increase ({t[k]:g} -> {t[k + 1]:g})")
+    if v.max() > 60.0:
+        raise InputError(f"{source}: speed {v.max():g} m/s is not a bus speed (km/h instead of m/s?)")
+    grade = None
+    if grade_column:
+        grade = _grade_to_rad(grade_column, np.array(data[grade_column], float))
+    return Cycle(t, v, grade, source)
+
+
+def read_cycle_csv(path, grade_column: str | None = None) -> Cycle:
+    from pathlib import Path
+
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"cycle file not found: {path}")
+    try:
+        text = path.read_bytes().decode("utf-8-sig")
+    except UnicodeDecodeError:
+        raise InputError(f"{path}: not a UTF-8 text CSV file") from None
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read ({exc.strerror})") from None
+    return parse_cycle_csv(text, grade_column, str(path))
+
+
+def evaluate_cycle(model: BusModel, cycle: Cycle, engine_on=None) -> TraceFuel:
+    """``evaluate_trace`` for a parsed cycle; InputErrors name the cycle file."""
+    try:
+        return evaluate_trace(model, cycle.time_s, cycle.speed_mps, cycle.grade_rad, engine_on)
+    except InputError as exc:
+        raise InputError(f"{cycle.source}: {exc}") from None
