@@ -1,0 +1,168 @@
+"""Safety and service monitors, independent of the controller.
+
+They read the same per-step ``Sensed`` values the Observation was built from, the command the
+driver applied, and simulation-wide events read once per step (``SimEvents``); they never
+touch SUMO themselves. Every finding is an *event column* of the trace row (so the summary can
+be recomputed from the trace alone):
+
+* ``ev_collision``  — a new collision (pair not colliding the step before) involving the bus
+  (SUMO ``simulation.getCollisions``; the driver runs SUMO with ``--collision.mingap-factor 0``,
+  i.e. physical overlap only, and ``--collision.action warn``).
+* ``ev_red_light``  — the bus front crossed a stop line while its link was amber/red and, at
+  some moment of that non-green interval, ``spat.could_stop(d, v, COMFORT_DECEL_MPS2)`` held
+  (the one amber rule of ``spat.py``; red lights are always preceded by such a moment unless the
+  light jumped straight from green to red in front of the bus).
+* ``ev_stop_served`` / ``ev_stop_missed`` — stop id. Served: SUMO registered the stop *and* the
+  whole bus stood inside [startPos, endPos] (SUMO also "registers" a stop after a forced
+  emergency halt at the end of the lane when the bus overshot it; that counts as missed).
+  Missed: the bus passed the stop's end on its lane without being served.
+* ``ev_stop_at_red`` — the bus came to a halt within 60 m before a non-green light.
+* ``gap_margin_m`` = leader gap − safe gap d_s (``safe_gap_m``); the summary takes the min.
+* ``speeding`` — speed above the lane limit + 0.1 m/s.
+* ``ev_emergency_brake`` — the driver's safety supervisor started clamping the command.
+* ``ev_sumo_override`` — SUMO's speed differs from the speed the driver set (e.g. SUMO brakes
+  hard into a stop it thinks the bus is about to miss): SUMO never overrides silently.
+* ``ev_teleport``, ``ev_vanished`` (removed without arriving), ``ev_cut_in``,
+  ``ev_leader_vanished`` (the leader left the simulation while within sensor range).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+try:
+    from ..spat import COMFORT_DECEL_MPS2, could_stop, signal_class
+except ImportError:  # pragma: no cover - until spat.py's rule lands
+    COMFORT_DECEL_MPS2 = 2.0
+
+    def could_stop(distance_m, speed_mps, decel_mps2=COMFORT_DECEL_MPS2, reaction_s=0.0):
+        return speed_mps * reaction_s + speed_mps ** 2 / (2 * decel_mps2) <= max(0.0, distance_m) + 1e-9
+
+    def signal_class(ch):
+        return {"G": "G", "g": "G", "o": "G", "O": "G", "y": "Y", "Y": "Y"}.get(ch, "R")
+
+EVENT_COLUMNS = (
+    "ev_collision", "ev_red_light", "ev_stop_served", "ev_stop_missed", "ev_stop_at_red",
+    "ev_emergency_brake", "ev_sumo_override", "ev_teleport", "ev_vanished", "ev_cut_in",
+    "ev_leader_vanished", "speeding", "gap_margin_m",
+)
+
+STOP_TOL_M = 0.5
+HALT_MPS = 0.1
+
+
+@dataclass
+class SimEvents:
+    """Simulation-wide facts of one step, read once by the driver."""
+
+    time_s: float
+    collisions: tuple[tuple[str, str], ...] = ()
+    teleports: frozenset = frozenset()
+    arrived: frozenset = frozenset()
+    vehicle_ids: frozenset = frozenset()
+
+
+def empty_events() -> dict:
+    return {"ev_collision": 0, "ev_red_light": 0, "ev_stop_served": "", "ev_stop_missed": "",
+            "ev_stop_at_red": 0, "ev_emergency_brake": 0, "ev_sumo_override": 0, "ev_teleport": 0,
+            "ev_vanished": 0, "ev_cut_in": 0, "ev_leader_vanished": 0, "speeding": False,
+            "gap_margin_m": float("nan")}
+
+
+@dataclass
+class BusMonitor:
+    """Per-bus monitor state. ``update`` once per step, after sensing and before applying."""
+
+    vehicle_id: str
+    comfort_decel_mps2: float = COMFORT_DECEL_MPS2
+    counts: dict = field(default_factory=dict)
+    _prev: object = None
+    _pairs: frozenset = frozenset()
+    _approach: tuple | None = None      # (tls, link) of the current non-green interval
+    _could_stop: bool = False
+    _served: set = field(default_factory=set)
+    _missed: set = field(default_factory=set)
+    _last_applied: float | None = None
+    _supervising: bool = False
+
+    def update(self, st, sim: SimEvents, safe_gap_m: float = float("nan"),
+               supervisor_reason: str = "") -> dict:
+        ev = empty_events()
+        prev = self._prev
+        v = self.vehicle_id
+        # collisions
+        pairs = frozenset(p for p in sim.collisions if v in p)
+        ev["ev_collision"] = len(pairs - self._pairs)
+        self._pairs = pairs
+        ev["ev_teleport"] = int(v in sim.teleports)
+        # SUMO override of the speed set last step
+        if self._last_applied is not None and abs(st.speed_mps - self._last_applied) > 0.05:
+            ev["ev_sumo_override"] = 1
+        # red light: track the non-green interval of the next light, detect crossing
+        if prev is not None and prev.next_tls:
+            crossed = (st.next_tls != prev.next_tls or st.next_tls_link != prev.next_tls_link
+                       or not (st.next_tls_distance_m <= prev.next_tls_distance_m + 1.0))
+            if crossed and prev.next_tls_distance_m <= max(prev.speed_mps, st.speed_mps) * 2.0 + 5.0:
+                cls = signal_class(prev.next_tls_state) if prev.next_tls_state else "G"
+                if cls != "G" and self._could_stop and self._approach == (prev.next_tls, prev.next_tls_link):
+                    ev["ev_red_light"] = 1
+                self._approach, self._could_stop = None, False
+        if st.next_tls:
+            key = (st.next_tls, st.next_tls_link)
+            cls = signal_class(st.next_tls_state)
+            if cls == "G":
+                self._approach, self._could_stop = None, False
+            else:
+                if self._approach != key:
+                    self._approach, self._could_stop = key, False
+                if could_stop(st.next_tls_distance_m, st.speed_mps, self.comfort_decel_mps2):
+                    self._could_stop = True
+            # halted before a non-green light
+            if (prev is not None and prev.speed_mps > HALT_MPS >= st.speed_mps and cls != "G"
+                    and st.next_tls_distance_m < 60.0 and not st.stop_reached):
+                ev["ev_stop_at_red"] = 1
+        # bus stops
+        if st.stop_id:
+            if st.stop_reached and st.stop_id not in self._served and st.stop_id not in self._missed:
+                inside = (st.lane == st.stop_lane
+                          and st.lane_pos_m <= st.stop_end_m + STOP_TOL_M
+                          and st.lane_pos_m - st.length_m >= st.stop_start_m - STOP_TOL_M)
+                if inside:
+                    self._served.add(st.stop_id)
+                    ev["ev_stop_served"] = st.stop_id
+                else:
+                    self._missed.add(st.stop_id)
+                    ev["ev_stop_missed"] = st.stop_id
+            elif (not st.stop_reached and st.stop_id not in self._missed
+                  and st.edge == st.stop_lane.rsplit("_", 1)[0]
+                  and st.lane_pos_m > st.stop_end_m + STOP_TOL_M):
+                self._missed.add(st.stop_id)
+                ev["ev_stop_missed"] = st.stop_id
+        # leader
+        if st.leader_id:
+            if math.isfinite(safe_gap_m):
+                ev["gap_margin_m"] = st.leader_gap_m - safe_gap_m
+            if prev is not None and prev.leader_id and prev.leader_id != st.leader_id \
+                    and st.leader_gap_m < prev.leader_gap_m - 3.0:
+                ev["ev_cut_in"] = 1
+        elif prev is not None and prev.leader_id and prev.leader_id not in sim.vehicle_ids \
+                and prev.leader_id not in sim.arrived:
+            ev["ev_leader_vanished"] = 1
+        ev["speeding"] = bool(st.speed_mps > st.speed_limit_mps + 0.1)
+        # supervisor events
+        sup = bool(supervisor_reason)
+        ev["ev_emergency_brake"] = int(sup and not self._supervising)
+        self._supervising = sup
+        self._prev = st
+        for k, val in ev.items():
+            if k.startswith("ev_") and val:
+                self.counts[k] = self.counts.get(k, 0) + 1
+        return ev
+
+    def applied(self, speed_mps: float | None) -> None:
+        """The speed the driver set for the coming step (None for SUMO-driven peers)."""
+        self._last_applied = speed_mps
+
+    def missed(self, stop_id: str) -> bool:
+        return stop_id in self._missed

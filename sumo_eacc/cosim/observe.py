@@ -1,0 +1,339 @@
+"""SUMO -> ``Observation`` for one bus every control step (plus the raw ``Sensed`` values that
+the recorder and the monitors need).
+
+Conventions
+-----------
+* Distances are from the bus **front**. ``LeaderObs.gap_m`` is bumper to bumper: SUMO's
+  ``getLeader`` gap (which excludes the follower's minGap) plus the bus's minGap.
+* Leaders are seen within ``sensor_range_m`` (paper: 100 m).
+* The route profile ahead (grade, speed limit) is sampled by distance along the bus's route from
+  a per-route cache built once (z from ``simulation.convert3D`` — libsumo's ``lane.getShape`` is
+  2-D — and ``lane.getMaxSpeed``; internal junction lanes included). Speed limits are step
+  functions: each change is two samples 1 mm apart.
+* The next bus stop comes from ``vehicle.getStops``; its distances come from
+  ``getDrivingDistance``. SUMO registers a stop only when the *whole* bus stands inside
+  [startPos, endPos] (measured in SUMO 1.28: front at startPos + 9.9 m fails for a 12 m bus), so
+  ``BusStopAhead.distance_to_start_m`` is to ``min(startPos + bus length, endPos)``: "front
+  inside [start, end]" in the Observation contract then means "SUMO serves the stop".
+* ``dwell_remaining_s`` while SUMO holds the bus at a stop: max(arrival + duration, until) - now.
+* Lights come from ``cosim.spat_reader.lights_ahead`` (full SPaT windows).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..mpc.observation import BusStopAhead, LeaderObs, Observation
+
+try:  # the SPaT reader (issue 3); a minimal current-phase fallback otherwise
+    from .spat_reader import SpatReader
+except ImportError:  # pragma: no cover - only while the reader has not landed
+    SpatReader = None
+
+INVALID = -1e29  # SUMO's INVALID_DOUBLE_VALUE is -2^30; anything this negative is invalid
+STOP_REACHED = 1  # StopData.stopFlags / getStopState bit
+
+
+@dataclass
+class Sensed:
+    """Raw per-step values of one vehicle, read once, shared by observe/record/monitors."""
+
+    vehicle_id: str
+    time_s: float
+    edge: str
+    lane: str
+    lane_pos_m: float
+    route_index: int
+    route_pos_m: float           # position along the cached route profile
+    distance_m: float            # odometer since departure
+    speed_mps: float
+    accel_mps2: float
+    grade_rad: float
+    speed_limit_mps: float       # lane max speed here
+    stop_state: int
+    leader_id: str = ""
+    leader_gap_m: float = float("nan")   # bumper to bumper
+    leader_speed_mps: float = float("nan")
+    next_tls: str = ""
+    next_tls_link: int = -1
+    next_tls_state: str = ""
+    next_tls_distance_m: float = float("nan")
+    stop_id: str = ""                    # the next (or current) planned stop
+    stop_lane: str = ""
+    stop_start_m: float = float("nan")   # lane positions of the stop
+    stop_end_m: float = float("nan")
+    stop_reached: bool = False
+    stop_dist_to_end_m: float = float("nan")
+    stop_duration_s: float = 0.0
+    dwell_remaining_s: float = 0.0
+    min_gap_m: float = 2.5
+    length_m: float = 12.0
+
+
+@dataclass
+class RouteProfile:
+    """Static along-route samples for one route: cumulative start of each route edge."""
+
+    edges: tuple[str, ...]
+    edge_start_m: np.ndarray      # route position of each edge's start
+    edge_length_m: np.ndarray
+    s_m: np.ndarray               # sample positions (increasing)
+    grade_rad: np.ndarray
+    limit_mps: np.ndarray
+
+
+class NetworkCache:
+    """Static network data shared by all observers of one simulation (per edge/route)."""
+
+    def __init__(self, sim, sample_m: float = 5.0):
+        self.sim = sim
+        self.sample_m = sample_m
+        self._routes: dict[tuple[str, ...], RouteProfile] = {}
+        self._edge: dict[str, tuple] = {}
+        self._lane_speed: dict[str, float] = {}
+
+    def lane_speed(self, lane: str) -> float:
+        v = self._lane_speed.get(lane)
+        if v is None:
+            v = self._lane_speed[lane] = float(self.sim.lane.getMaxSpeed(lane))
+        return v
+
+    def _lane_for(self, edge: str) -> str:
+        n = self.sim.edge.getLaneNumber(edge)
+        for i in range(n):
+            lane = f"{edge}_{i}"
+            allowed = self.sim.lane.getAllowed(lane)
+            if not allowed or "bus" in allowed:
+                return lane
+        return f"{edge}_0"
+
+    def _edge_samples(self, edge: str):
+        """(length, s[], z[], limit) of one regular edge, cached."""
+        got = self._edge.get(edge)
+        if got is None:
+            lane = self._lane_for(edge)
+            length = float(self.sim.lane.getLength(lane))
+            n = max(2, int(math.ceil(length / self.sample_m)) + 1)
+            s = np.linspace(0.0, length, n)
+            z = np.array([self.sim.simulation.convert3D(edge, float(min(x, length)), 0)[2] for x in s])
+            got = self._edge[edge] = (lane, length, s, z, self.lane_speed(lane))
+        return got
+
+    def _connection(self, lane: str, next_edge: str) -> tuple[float, float]:
+        """(length, speed limit) of the internal connection lane -> next_edge."""
+        edge = lane.rsplit("_", 1)[0]
+        lanes = [lane] + [f"{edge}_{i}" for i in range(self.sim.edge.getLaneNumber(edge))]
+        for ln in lanes:
+            for link in self.sim.lane.getLinks(ln):
+                to_lane, via, length = link[0], link[4], link[7]
+                if to_lane.rsplit("_", 1)[0] == next_edge:
+                    speed = self.lane_speed(via) if via else self.lane_speed(to_lane)
+                    return float(length if via else 0.0), speed
+        return 0.0, self.lane_speed(lane)
+
+    def route(self, edges: tuple[str, ...]) -> RouteProfile:
+        prof = self._routes.get(edges)
+        if prof is not None:
+            return prof
+        starts, lengths = [], []
+        ss, gs, ls = [], [], []
+        pos = 0.0
+        for i, edge in enumerate(edges):
+            lane, length, s, z, limit = self._edge_samples(edge)
+            starts.append(pos)
+            lengths.append(length)
+            ds = np.diff(s)
+            grade = np.arcsin(np.clip(np.diff(z) / np.where(ds > 0, ds, 1.0), -0.5, 0.5))
+            grade = np.append(grade, grade[-1] if len(grade) else 0.0)
+            # limit changes are steps: duplicate the edge start 1 mm later
+            ss.extend((pos + s).tolist())
+            gs.extend(grade.tolist())
+            ls.extend([limit] * len(s))
+            pos += length
+            if i + 1 < len(edges):
+                clen, climit = self._connection(lane, edges[i + 1])
+                if clen > 0:
+                    ss.extend([pos + 1e-3, pos + clen])
+                    gs.extend([grade[-1], grade[-1]])
+                    ls.extend([climit, climit])
+                    pos += clen
+        s_arr = np.asarray(ss)
+        # make strictly increasing (edge ends and next starts coincide): shift duplicates by 1 mm
+        for k in range(1, len(s_arr)):
+            if s_arr[k] <= s_arr[k - 1]:
+                s_arr[k] = s_arr[k - 1] + 1e-3
+        prof = RouteProfile(tuple(edges), np.asarray(starts), np.asarray(lengths), s_arr,
+                            np.asarray(gs), np.asarray(ls))
+        self._routes[edges] = prof
+        return prof
+
+
+def _fallback_lights(sim, veh_id: str, now_s: float, max_distance_m: float):
+    """Current phase only (conservative: red beyond the next switch) - used only without
+    ``cosim.spat_reader``."""
+    from ..spat import LightAhead, SignalWindow
+
+    out = []
+    for tls, link, dist, state in sim.vehicle.getNextTLS(veh_id):
+        if dist > max_distance_m:
+            break
+        cls = {"G": "G", "g": "G", "y": "Y", "Y": "Y"}.get(state, "R")
+        end = float(sim.trafficlight.getNextSwitch(tls)) - now_s
+        out.append(LightAhead(tls, float(dist), (SignalWindow(0.0, max(end, 0.0), cls),), False, int(link)))
+    return tuple(out)
+
+
+@dataclass
+class ObserverConfig:
+    sensor_range_m: float = 100.0
+    profile_length_m: float = 500.0
+    lights_range_m: float = 1000.0
+    future_steps: int = 0            # > 0: fill LeaderObs.future_speed_mps for the replayed lead
+    dt_s: float = 0.2
+
+
+class Observer:
+    """Builds the Observation of one bus. Create one per bus; share the ``NetworkCache``."""
+
+    def __init__(self, sim, veh_id: str, cache: NetworkCache, config: ObserverConfig | None = None,
+                 spat=None, lead_future=None):
+        self.sim = sim
+        self.veh = veh_id
+        self.cache = cache
+        self.cfg = config or ObserverConfig()
+        self.spat = spat
+        self.lead_future = lead_future   # callable(leader_id, now_s, n, dt) -> array | None
+        self.min_gap = float(sim.vehicle.getMinGap(veh_id))
+        self.length = float(sim.vehicle.getLength(veh_id))
+        self.max_speed = float(sim.vehicle.getMaxSpeed(veh_id))
+        self._route_key: tuple[str, ...] | None = None
+        self._profile: RouteProfile | None = None
+        self._odo0 = float(sim.vehicle.getDistance(veh_id))
+
+    # -- route -----------------------------------------------------------------------------
+    def _route(self) -> RouteProfile:
+        edges = tuple(self.sim.vehicle.getRoute(self.veh))
+        if edges != self._route_key:
+            self._route_key = edges
+            self._profile = self.cache.route(edges)
+        return self._profile
+
+    def route_position(self, prof: RouteProfile, idx: int, edge: str, lane_pos: float) -> float:
+        if idx < 0 or idx >= len(prof.edges):
+            return float("nan")
+        if edge.startswith(":"):  # internal lane after route edge idx
+            return float(prof.edge_start_m[idx] + prof.edge_length_m[idx] + lane_pos)
+        return float(prof.edge_start_m[idx] + lane_pos)
+
+    # -- main ------------------------------------------------------------------------------
+    def sense(self, now_s: float) -> Sensed:
+        sim, v = self.sim, self.veh
+        V = sim.vehicle
+        edge = V.getRoadID(v)
+        lane = V.getLaneID(v)
+        lane_pos = float(V.getLanePosition(v))
+        idx = int(V.getRouteIndex(v))
+        prof = self._route()
+        route_pos = self.route_position(prof, idx, edge, lane_pos)
+        speed = float(V.getSpeed(v))
+        st = Sensed(
+            vehicle_id=v, time_s=now_s, edge=edge, lane=lane, lane_pos_m=lane_pos, route_index=idx,
+            route_pos_m=route_pos, distance_m=float(V.getDistance(v)) - self._odo0,
+            speed_mps=speed, accel_mps2=float(V.getAcceleration(v)),
+            grade_rad=math.radians(float(V.getSlope(v))),
+            speed_limit_mps=self.cache.lane_speed(lane) if lane else float("nan"),
+            stop_state=int(V.getStopState(v)), min_gap_m=self.min_gap, length_m=self.length,
+        )
+        lead = V.getLeader(v, self.cfg.sensor_range_m)
+        if lead and lead[0] and lead[1] >= -1e9:
+            gap = float(lead[1]) + self.min_gap
+            if gap <= self.cfg.sensor_range_m:
+                st.leader_id = lead[0]
+                st.leader_gap_m = gap
+                st.leader_speed_mps = float(V.getSpeed(lead[0]))
+        tls = V.getNextTLS(v)
+        if tls:
+            t0 = tls[0]
+            st.next_tls, st.next_tls_link, st.next_tls_distance_m, st.next_tls_state = \
+                t0[0], int(t0[1]), float(t0[2]), t0[3]
+        stops = V.getStops(v, 1)
+        if stops:
+            s = stops[0]
+            st.stop_id = s.stoppingPlaceID or f"{s.lane}@{s.endPos:.0f}"
+            st.stop_lane = s.lane
+            st.stop_start_m = float(s.startPos)
+            st.stop_end_m = float(s.endPos)
+            st.stop_duration_s = float(s.duration)
+            st.stop_reached = bool(s.stopFlags & STOP_REACHED) and bool(st.stop_state & STOP_REACHED)
+            if st.stop_reached:
+                end_t = max(s.arrival + s.duration, s.until if s.until > INVALID else -1e9)
+                st.dwell_remaining_s = max(0.0, float(end_t) - now_s)
+                st.stop_dist_to_end_m = st.stop_end_m - lane_pos
+            else:
+                d_end = V.getDrivingDistance(v, s.lane.rsplit("_", 1)[0], float(s.endPos))
+                st.stop_dist_to_end_m = float(d_end) if d_end > INVALID else float("nan")
+        return st
+
+    def observe(self, now_s: float, st: Sensed | None = None) -> tuple[Observation, Sensed]:
+        st = st or self.sense(now_s)
+        prof = self._profile
+        leader = None
+        if st.leader_id:
+            future = None
+            if self.cfg.future_steps and self.lead_future is not None:
+                future = self.lead_future(st.leader_id, now_s, self.cfg.future_steps, self.cfg.dt_s)
+            leader = LeaderObs(
+                vehicle_id=st.leader_id, gap_m=st.leader_gap_m, speed_mps=st.leader_speed_mps,
+                accel_mps2=float(self.sim.vehicle.getAcceleration(st.leader_id)),
+                future_speed_mps=future,
+            )
+        # route profile ahead
+        d, g, lim = self._profile_ahead(prof, st)
+        bus_stop = None
+        if st.stop_id and math.isfinite(st.stop_dist_to_end_m):
+            length = st.stop_end_m - st.stop_start_m
+            to_end = st.stop_dist_to_end_m
+            to_start = to_end - max(0.0, length - self.length)
+            bus_stop = BusStopAhead(st.stop_id, float(to_start), float(to_end), st.stop_duration_s)
+        if self.spat is not None:
+            lights = self.spat.lights_ahead(self.veh, now_s, self.cfg.lights_range_m)
+        else:
+            lights = _fallback_lights(self.sim, self.veh, now_s, self.cfg.lights_range_m)
+        obs = Observation(
+            time_s=now_s, speed_mps=st.speed_mps, accel_mps2=st.accel_mps2,
+            profile_distance_m=d, profile_grade_rad=g, profile_speed_limit_mps=lim,
+            leader=leader, lights=lights, bus_stop=bus_stop,
+            dwell_remaining_s=st.dwell_remaining_s, vehicle_id=self.veh, distance_m=st.distance_m,
+        )
+        return obs, st
+
+    def _profile_ahead(self, prof: RouteProfile, st: Sensed):
+        s0 = st.route_pos_m
+        if prof is None or not math.isfinite(s0):
+            lim = min(st.speed_limit_mps, self.max_speed)
+            return np.array([0.0, 1.0]), np.full(2, st.grade_rad), np.full(2, lim)
+        i0 = int(np.searchsorted(prof.s_m, s0, side="right"))
+        i1 = int(np.searchsorted(prof.s_m, s0 + self.cfg.profile_length_m, side="right"))
+        s = prof.s_m[i0:i1] - s0
+        g = prof.grade_rad[i0:i1]
+        lim = prof.limit_mps[i0:i1]
+        j = max(0, i0 - 1)
+        here_lim = st.speed_limit_mps if math.isfinite(st.speed_limit_mps) else prof.limit_mps[j]
+        d = np.concatenate(([0.0], s))
+        g = np.concatenate(([prof.grade_rad[j]], g))
+        lim = np.minimum(np.concatenate(([here_lim], lim)), self.max_speed)
+        if len(d) < 2:  # at the very end of the route
+            d = np.array([0.0, 1.0])
+            g = np.repeat(g[:1], 2)
+            lim = np.repeat(lim[:1], 2)
+        return d, g, lim
+
+
+def make_spat(sim):
+    """A SPaT reader for this simulation, or None (then the current-phase fallback is used)."""
+    if SpatReader is None:
+        return None
+    return SpatReader(sim)
