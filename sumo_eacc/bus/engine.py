@@ -217,16 +217,38 @@ def repair_advisor_low_torque(speed_rad_s, torque_Nm, fuel_g_s, from_rpm: float 
     """Replace the nearest-neighbour fill at low torque and high speed (data README caveat).
 
     In FC_CI60 the first three torque columns (0, 6.8, 13.6 N·m) are flat (e.g. 0.659 g/s at
-    2600 rpm for all three) from 2500 rpm up: fill, not measurement. They are replaced by the
-    Willans line through the 4th and 5th columns (20.3 and 27.1 N·m), which is how the measured
-    part of the map behaves (fuel linear in torque at low load).
+    2600 rpm for all three) and the zero-torque fuel jumps 0.374 → 0.517 → 0.659 g/s between
+    2400 and 2600 rpm: fill, not measurement. From 2500 rpm up, the zero-torque fuel is replaced
+    by a friction-power law ṁ_0 = a·w + b·w² least-squares fitted to the measured 1200-2400 rpm
+    zero-torque column (max deviation there 0.01 g/s), and the 6.8 and 13.6 N·m cells by linear
+    interpolation in torque between that value and the 20.3 N·m cell.
     """
     fuel = np.array(fuel_g_s, float, copy=True)
-    rows = speed_rad_s >= from_rpm * RPM - 1e-6
-    t3, t4 = torque_Nm[3], torque_Nm[4]
-    slope = (fuel[rows, 4] - fuel[rows, 3]) / (t4 - t3)
-    for j in range(3):
-        fuel[rows, j] = np.maximum(fuel[rows, 3] + slope * (torque_Nm[j] - t3), 0.0)
+    rows = speed_rad_s >= from_rpm * RPM - 0.05  # CSV speeds are rounded to 1e-3 rad/s
+    if not rows.any() or rows.all():
+        return fuel
+    w_ok = speed_rad_s[~rows]
+    A = np.column_stack([w_ok, w_ok**2])
+    (a, b), *_ = np.linalg.lstsq(A, fuel[~rows, 0], rcond=None)
+    w = speed_rad_s[rows]
+    f0 = a * w + b * w * w
+    f3 = fuel[rows, 3]
+    fuel[rows, 0] = f0
+    for j in (1, 2):
+        fuel[rows, j] = f0 + (f3 - f0) * (torque_Nm[j] - torque_Nm[0]) / (torque_Nm[3] - torque_Nm[0])
+    return fuel
+
+
+def extrapolate_above_full_load(torque_Nm, fuel_g_s, inside):
+    """Replace the unreachable cells above the max-torque curve (nearest-neighbour fill in
+    ADVISOR, up to 0.54 efficiency there) by the Willans line through the last two cells inside
+    the curve, so bilinear queries at full load blend with a physical continuation."""
+    fuel = np.array(fuel_g_s, float, copy=True)
+    for i in range(fuel.shape[0]):
+        k = int(np.flatnonzero(inside[i]).max()) if inside[i].any() else 1
+        k = max(k, 1)
+        slope = (fuel[i, k] - fuel[i, k - 1]) / (torque_Nm[k] - torque_Nm[k - 1])
+        fuel[i, k + 1:] = fuel[i, k] + slope * (torque_Nm[k + 1:] - torque_Nm[k])
     return fuel
 
 
@@ -238,6 +260,7 @@ def scaled_advisor_map(p: BusParams, base: Path) -> EngineMap:
     if np.any(np.isnan(grid)):
         raise InputError(f"engine map {base / ADVISOR_LONG}: missing grid cells")
     grid = repair_advisor_low_torque(ws, ts, grid)
+    grid = extrapolate_above_full_load(ts, grid, inside)
     f_T = p.engine_max_torque_Nm / float(np.max(lim_t))
     f_w = float(ws[-1]) / p.engine_max_speed_rad_s
     notes = (
@@ -245,6 +268,7 @@ def scaled_advisor_map(p: BusParams, base: Path) -> EngineMap:
         f"f_w = {ws[-1]:.2f}/{p.engine_max_speed_rad_s:.2f} = {f_w:.4f}",
         "fuel scaled by f_T/f_w (efficiency kept per normalized point)",
         f"low-torque fill repaired at >= {ADVISOR_FILL_FROM_RPM:g} rpm (reference)",
+        "cells above the max-torque curve replaced by the Willans-line extrapolation",
         f"{int(inside.sum())} of {inside.size} reference cells inside the max-torque curve",
     )
     return EngineMap(

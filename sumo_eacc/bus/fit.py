@@ -108,30 +108,37 @@ def region_grid(p: BusParams, engine: EngineMap, dv: float = GRID_DV_MPS, n_forc
 
 
 def fit_gear(v_mps: np.ndarray, force_kN: np.ndarray, power_kW: np.ndarray, p_cap_kW: float, v_ends: tuple[float, float]):
-    """Least-squares convex quadratic; returns coefficient dict. Solved in CVXPY (CLARABEL)."""
+    """Least-squares convex quadratic; returns the coefficient dict. Solved in CVXPY (CLARABEL).
+
+    Solved in normalized variables (v/v_s, F/F_s, P/P_s, all O(1)) for conditioning; a diagonal
+    rescaling keeps the Hessian PSD. [[a, c/2], [c/2, b]] ⪰ 0 is written as the equivalent
+    second-order cone ||(c, a − b)|| ≤ a + b.
+    """
     import cvxpy as cp
 
     v, f, b = (np.asarray(a, float).ravel() for a in (v_mps, force_kN, power_kW))
-    A = np.column_stack([np.ones_like(v), v, f, v * v, f * f, v * f])
-    x = cp.Variable(6)
-    x00, x10, x01, x20, x02, x11 = (x[i] for i in range(6))
-    H = cp.bmat([[x20, x11 / 2], [x11 / 2, x02]])
-    cons = [H >> 0]
+    vs = max(float(np.max(np.abs(v))), 1e-3)
+    fs = max(float(np.max(np.abs(f))), 1e-3)
+    ps = max(float(np.sqrt(np.mean(b * b))), 1e-3)
+    vn, fn, bn = v / vs, f / fs, b / ps
+    A = np.column_stack([np.ones_like(vn), vn, fn, vn * vn, fn * fn, vn * fn])
+    y = cp.Variable(6)
+    cons = [cp.SOC(y[3] + y[4], cp.hstack([y[5], y[3] - y[4]]))]
     for ve in v_ends:
-        cons.append(x00 + x10 * ve + x20 * ve * ve <= p_cap_kW)
-    # scale rows so the objective is O(1) for the interior-point solver
-    scale = max(float(np.sqrt(np.mean(b * b))), 1.0)
-    prob = cp.Problem(cp.Minimize(cp.sum_squares(A @ x - b) / (scale * scale * len(b))), cons)
+        u = ve / vs
+        cons.append(y[0] + y[1] * u + y[3] * u * u <= p_cap_kW / ps)
+    prob = cp.Problem(cp.Minimize(cp.sum_squares(A @ y - bn) / len(bn)), cons)
     for solver in ("CLARABEL", "SCS"):
         try:
             prob.solve(solver=solver)
-        except (cp.error.SolverError, Exception):  # pragma: no cover - solver availability
+        except cp.error.SolverError:  # pragma: no cover - solver availability
             continue
-        if x.value is not None and prob.status in ("optimal", "optimal_inaccurate"):
+        if y.value is not None and prob.status == "optimal":
             break
-    if x.value is None:  # pragma: no cover
+    if y.value is None:  # pragma: no cover
         raise RuntimeError(f"fuel-power fit failed: {prob.status}")
-    xv = np.array(x.value, float)
+    yn = np.array(y.value, float)
+    xv = ps * yn / np.array([1.0, vs, fs, vs * vs, fs * fs, vs * fs])
     # project the (solver-tolerance) Hessian onto the PSD cone exactly
     Hm = np.array([[xv[3], xv[5] / 2], [xv[5] / 2, xv[4]]])
     evals, evecs = np.linalg.eigh(Hm)
