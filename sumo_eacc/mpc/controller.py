@@ -1,0 +1,349 @@
+"""Observation -> Command: HMPC-EACC (paper eq. 7/8) and the baseline MPC (eq. 9).
+
+Both controllers are one class, ``MPCController``, configured by ``MPCSettings.formulation``;
+the problems come from the one builder (``mpc.builder``). Per step:
+
+1. mode logic — follow the leader within sensor range, otherwise drive free on the
+   green-wave reference (HMPC) or the set speed (baseline); a stop target (a light that must
+   be stopped for, or the next bus stop) activates d_ITS ≥ 0 and the stop-line term ζ5;
+2. the instance — lead prediction (PMPC / FTMPC / constant-accel), grade and speed limits at
+   the positions of the previous plan, the gear per horizon step from the previous plan's
+   speeds (hence f_app coefficients, P_max, F_t,max);
+3. solve, check, and on any failure the fallback chain (``Command.fallback_level``):
+   1 previous plan shifted, 2 engine-on continuous QP, 3 safe stopping law.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import spat
+from . import solvers
+from .builder import (FAR_M, CUTS_PER_STEP, Instance, MPCProblem, Plan, ProblemShape, VehicleConstants,
+                      gear_arrays, stop_chords, tangent_cut)
+from .observation import Command, Observation
+from .prediction import predict_lead_speeds
+from .settings import MPCSettings
+
+log = logging.getLogger(__name__)
+
+#: Distance beyond which the stop-line pull ζ5 is scaled down as (STOP_PULL_M / s0)².
+STOP_PULL_M = 15.0
+#: Front of the bus this far before the end of a bus stop (it must halt inside the stop).
+BUS_STOP_END_MARGIN_M = 1.0
+
+
+@dataclass
+class StopTarget:
+    kind: str          # "red" | "bus_stop"
+    ident: str
+    distance_m: float  # to the point where the front should halt
+
+
+def _resolve_solver(settings: MPCSettings) -> tuple[str, str]:
+    """(solver name, power form) for the main problem of this formulation."""
+    switching = settings.formulation == "hmpc"
+    name = settings.solver.upper()
+    if name == "DEFAULT":
+        if switching:
+            fast = solvers.installed("miqp")
+            if "DAQP_BNB" in fast:
+                return "DAQP_BNB", "qp"
+            return solvers.installed("miqcqp")[0], "qcqp"
+        return "CLARABEL", "qcqp"
+    if name == "DAQP_BNB":
+        return name, "qp"
+    if name in ("OSQP", "DAQP"):
+        if switching:
+            from ..errors import InputError
+            raise InputError(f"solver {name} cannot solve the mixed-integer HMPC problem; use SCIP, GUROBI or DAQP_BNB")
+        return name, "qp"
+    return name, "qcqp"
+
+
+class MPCController:
+    """HMPC-EACC (``formulation="hmpc"``) or the baseline (``"baseline"``); one instance per bus."""
+
+    def __init__(self, settings: MPCSettings | None = None, bus_model=None):
+        from ..bus.model import load_bus_model
+
+        self.settings = settings or MPCSettings()
+        s = self.settings
+        self.model = bus_model or load_bus_model()
+        self.name = s.formulation
+        self.horizon = s.horizon
+        self.dt_s = s.dt_s
+        self.switching = s.formulation == "hmpc"
+        p = self.model.params
+        m_eq_t = p.equivalent_mass_kg / 1000.0
+        aero = self.model.aero if s.aero == "fitted" else None
+        if aero is None:
+            from ..bus.resistance import aero_linearization
+
+            aero = aero_linearization(p, "paper")
+        k_aero = 0.5 * p.air_density_kg_m3 * p.frontal_area_m2 * p.drag_coefficient / 1000.0  # kN per m²/s²
+        self.const = VehicleConstants(
+            dt_s=s.dt_s, m_eq_t=m_eq_t, aero_slope_kN_per_mps=k_aero * aero.p1,
+            aero_offset_kN=k_aero * aero.p2, brake_max_kN=s.max_brake_decel_mps2 * m_eq_t,
+            stop_chords=stop_chords(s.comfort_decel_mps2, max(s.max_speed_mps, 1.0) * 1.25))
+        self.solver, form = _resolve_solver(s)
+        common = (self.const, s.weights, s.d_min_m, s.h_s_s, s.d_max_m, s.h_c_s, s.delta_ft_max_N / 1000.0,
+                  s.stop_tolerance_m)
+        self.problem = MPCProblem(ProblemShape(s.horizon, self.switching, form), *common)
+        self.fallback_problem = MPCProblem(ProblemShape(s.horizon, False, "qcqp"), *common)
+        self.fallback_solver = solvers.installed("convex")[0]
+        self.reset()
+
+    # ------------------------------------------------------------------------------------------
+    def reset(self) -> None:
+        self.prev_plan: Plan | None = None
+        self.plan_age = 0
+        self.n_applied = 1.0
+        self.f_applied_kN = 0.0
+        self.last_instance: Instance | None = None
+        self.last_result: solvers.SolveResult | None = None
+
+    # ------------------------------------------------------------------------------------------
+    def _set_speed(self, obs: Observation) -> float:
+        s = self.settings
+        limit = float(obs.speed_limit_at(np.array([0.0]))[0])
+        return min(s.set_speed_mps or limit, limit, s.max_speed_mps)
+
+    def _stop_target(self, obs: Observation, v_cap: float) -> tuple[StopTarget | None, float, str]:
+        """The active stop (if any), the reference speed for free driving, and a mode tag."""
+        s = self.settings
+        v = max(obs.speed_mps, 0.0)
+        set_speed = self._set_speed(obs)
+        targets: list[StopTarget] = []
+        bs = obs.bus_stop
+        if bs is not None and bs.distance_to_end_m <= s.stop_lookahead_m and bs.distance_to_end_m > -1.0:
+            aim = bs.distance_to_end_m - BUS_STOP_END_MARGIN_M
+            if aim < bs.distance_to_start_m:  # very short stop: aim at its middle
+                aim = 0.5 * (bs.distance_to_start_m + bs.distance_to_end_m)
+            targets.append(StopTarget("bus_stop", bs.stop_id, aim))
+        lights = [light for light in obs.lights if light.distance_m >= -0.5]
+        v_ref = set_speed
+        tag = "cruise"
+        if self.switching:  # HMPC: full SPaT, green wave
+            before_stop = [light for light in lights if bs is None or light.distance_m < bs.distance_to_start_m]
+            if before_stop:
+                gw = spat.green_wave_speed(before_stop, s.green_wave_min_speed_mps, v_cap, set_speed)
+                v_ref = gw.v_ref_mps
+                tag = "green-wave" if gw.feasible else "plan-stop"
+                if not gw.feasible and gw.stop_at is not None and gw.stop_at.kind != "bus_stop":
+                    targets.append(StopTarget("red", gw.stop_at.tls_id, gw.stop_at.distance_m - s.stop_line_margin_m))
+            for light in lights:
+                if light.distance_m <= s.stop_lookahead_m and spat.must_stop_for(
+                        light, v, s.max_brake_decel_mps2, v_max_mps=v_cap, margin_s=1.0):
+                    targets.append(StopTarget("red", light.tls_id, light.distance_m - s.stop_line_margin_m))
+                    break
+        else:  # baseline: only the current phase of the next light
+            if lights:
+                nxt = lights[0]
+                now_only = spat.LightAhead(nxt.tls_id, nxt.distance_m,
+                                           (spat.SignalWindow(0.0, float("inf"), nxt.current_state),),
+                                           exact=True, link_index=nxt.link_index)
+                if nxt.distance_m <= s.stop_lookahead_m and spat.must_stop_for(
+                        now_only, v, s.max_brake_decel_mps2, v_max_mps=v_cap):
+                    targets.append(StopTarget("red", nxt.tls_id, nxt.distance_m - s.stop_line_margin_m))
+        if not targets:
+            return None, v_ref, tag
+        best = min(targets, key=lambda t: t.distance_m)
+        return best, v_ref, ("stop-" + best.kind)
+
+    # ------------------------------------------------------------------------------------------
+    def build_instance(self, obs: Observation) -> tuple[Instance, str, StopTarget | None, float]:
+        """The numbers of this step's MPC (pure function of obs and the previous plan)."""
+        s = self.settings
+        N, dt = s.horizon, s.dt_s
+        v0 = max(float(obs.speed_mps), 0.0)
+        # predicted speeds/positions from the previous plan (shifted), else constant speed
+        if self.prev_plan is not None and self.plan_age + 1 < len(self.prev_plan.v_mps):
+            prev_v = self.prev_plan.v_mps[1 + self.plan_age:]
+            prev_v = np.concatenate([prev_v, np.full(N + 1 - len(prev_v), prev_v[-1])])[: N + 1]
+            prev_v = prev_v.copy()
+            prev_v[0] = v0
+        else:
+            prev_v = np.full(N + 1, v0)
+        pos = np.concatenate([[0.0], np.cumsum(dt / 2 * (prev_v[:-1] + prev_v[1:]))])
+        limits = np.minimum(obs.speed_limit_at(pos[1:]), s.max_speed_mps)
+        v_cap = float(min(obs.speed_limit_at(np.array([0.0]))[0], s.max_speed_mps))
+        grade = obs.grade_at(pos[:-1])
+        p = self.model.params
+        resist_kN = (p.rolling_coefficient * p.mass_kg * p.gravity_m_s2 * np.cos(grade)
+                     + p.mass_kg * p.gravity_m_s2 * np.sin(grade)) / 1000.0
+        gears = np.array([self.model.gear_for_speed(float(v)) for v in prev_v[:-1]])
+        g = gear_arrays(self.model.gears, gears)
+
+        stop, v_ref, mode = self._stop_target(obs, v_cap)
+        leader = obs.leader
+        following = leader is not None and leader.gap_m <= s.sensor_range_m
+        if following:
+            vp, used = predict_lead_speeds(leader, N, dt, s.prediction, v_cap_mps=40.0)
+            d0 = float(leader.gap_m)
+            mode = f"follow-{used}" + ("" if stop is None else "+" + mode)
+        else:
+            vp = np.full(N + 1, max(v_cap, v0))
+            d0 = FAR_M
+        w = s.weights
+        w_gap = w.gap_m2 if following else 0.0
+        if following:
+            w_ref = 0.0  # paper: ζ6 off while following
+        else:
+            w_ref = w.speed_ref_mps2
+        s0 = FAR_M
+        w_stop = 0.0
+        if stop is not None:
+            s0 = max(stop.distance_m, 0.0)
+            w_stop = w.stop_line_m2 * min(1.0, (STOP_PULL_M / max(s0, 1e-3)) ** 2)
+        inst = Instance(
+            v0_mps=v0, d0_m=d0, s0_m=s0, f_prev_kN=self.f_applied_kN, n_prev=self.n_applied,
+            vp_mps=vp, v_min_mps=np.zeros(N), v_max_mps=np.maximum(limits, 0.1),
+            v_ref_mps=np.full(N, min(v_ref, v_cap)), resist_kN=resist_kN,
+            x00=g["x00"], x10=g["x10"], x01=g["x01"], alpha=g["alpha"], beta=g["beta"], gamma=g["gamma"],
+            ft_max_kN=g["ft_max_kN"], p_max_kW=g["p_max_kW"], w_gap=w_gap, w_stop=w_stop, w_ref=w_ref)
+        if self.problem.shape.power_form == "qp":
+            self._seed_cuts(inst, prev_v, g)
+        return inst, mode, stop, float(min(v_ref, v_cap))
+
+    def _seed_cuts(self, inst: Instance, prev_v: np.ndarray, g: dict) -> None:
+        """Cut pool for f_app ≤ P_max: tangents at the previous plan and at full traction."""
+        N = self.horizon
+        c0 = np.zeros((N, CUTS_PER_STEP)); cv = np.zeros_like(c0); cf = np.zeros_like(c0)
+        prev_f = np.zeros(N)
+        if self.prev_plan is not None:
+            tail = self.prev_plan.traction_kN[self.plan_age + 1:]
+            prev_f[: len(tail)] = tail[:N]
+        for k in range(N):
+            row = {key: g[key][k] for key in ("x00", "x10", "x01", "alpha", "beta", "gamma")}
+            row["p_max_kW"] = g["p_max_kW"][k]
+            for j, (vv, ff) in enumerate(((prev_v[k], prev_f[k]), (prev_v[k], g["ft_max_kN"][k]))):
+                c0[k, j], cv[k, j], cf[k, j] = tangent_cut(row, float(vv), float(ff))
+        inst.cut_c0, inst.cut_cv, inst.cut_cf = c0, cv, cf
+
+    def _power_violations(self, inst: Instance, plan: Plan) -> list[int]:
+        out = []
+        for k in range(self.horizon):
+            if plan.engine_on[k] < 0.5:
+                continue
+            v, f = plan.v_mps[k], plan.traction_kN[k]
+            lin = inst.alpha[k] * v + inst.beta[k] * f
+            val = inst.x00[k] + inst.x10[k] * v + inst.x01[k] * f + lin**2 + (inst.gamma[k] * f) ** 2
+            if val > inst.p_max_kW[k] + 0.5:
+                out.append(k)
+        return out
+
+    # ------------------------------------------------------------------------------------------
+    def solve_instance(self, inst: Instance, time_limit_ms: float | None = None) -> tuple[Plan | None, solvers.SolveResult]:
+        """Solve the main problem for one instance (used by the loop and by the benchmark)."""
+        prob = self.problem
+        extra = {}
+        if self.solver == "DAQP_BNB" and self.prev_plan is not None and self.switching:
+            shifted = np.concatenate([self.prev_plan.engine_on[1:], self.prev_plan.engine_on[-1:]])
+            extra["warm_binaries"] = shifted
+        result = None
+        for _ in range(4):  # cut rounds (qp form); one round for the qcqp form
+            prob.set(inst)
+            result = solvers.solve(prob, self.solver, time_limit_ms, **extra)
+            if not result.usable:
+                return None, result
+            plan = prob.plan(result.group)
+            if prob.shape.power_form != "qp":
+                return plan, result
+            bad = self._power_violations(inst, plan)
+            if not bad:
+                return plan, result
+            for k in bad:  # replace the weaker cut of step k by the tangent at the violating point
+                row = {key: getattr(inst, key)[k] for key in ("x00", "x10", "x01", "alpha", "beta", "gamma")}
+                row["p_max_kW"] = inst.p_max_kW[k]
+                inst.cut_c0[k, 0], inst.cut_cv[k, 0], inst.cut_cf[k, 0] = tangent_cut(
+                    row, float(plan.v_mps[k]), float(plan.traction_kN[k]))
+        return plan, result
+
+    def step(self, obs: Observation) -> Command:
+        t0 = time.perf_counter()
+        s = self.settings
+        if obs.dwell_remaining_s > 0.0:  # standing at a bus stop: hold; engine off with PnG
+            self.prev_plan = None
+            self.n_applied = 0.0 if self.switching else 1.0
+            self.f_applied_kN = 0.0
+            return Command(0.0, 0.0, 0.0, 0.0, bool(self.n_applied), self.model.gear_for_speed(0.0) + 1,
+                           "dwell", solve_ms=0.0, status="skipped")
+        inst, mode, stop, v_ref = self.build_instance(obs)
+        self.last_instance = inst
+        plan, result = self.solve_instance(inst, s.solver_time_limit_ms)
+        self.last_result = result
+        level = 0
+        if plan is None:
+            log.info("t=%.1f %s: main solve %s (%s)", obs.time_s, self.name, result.group, result.message)
+            plan, level = self._fallback(obs, inst)
+        else:
+            self.prev_plan, self.plan_age = plan, 0
+        v1 = float(max(plan.v_mps[1], 0.0))
+        engine_on = bool(plan.engine_on[0] > 0.5)
+        self.n_applied = 1.0 if engine_on else 0.0
+        self.f_applied_kN = float(plan.traction_kN[0])
+        gear = int(self.model.gear_for_speed(float(obs.speed_mps))) + 1
+        solve_ms = (time.perf_counter() - t0) * 1000.0
+        return Command(
+            speed_mps=v1, accel_mps2=(v1 - obs.speed_mps) / s.dt_s, traction_N=1000.0 * float(plan.traction_kN[0]),
+            brake_N=1000.0 * float(plan.brake_kN[0]), engine_on=engine_on, gear=gear, mode=mode,
+            v_ref_mps=v_ref, solve_ms=solve_ms, status=result.group if level == 0 else f"fallback{level}:{result.group}",
+            fallback_level=level, stop_target_m=stop.distance_m if stop is not None else float("nan"))
+
+    # ------------------------------------------------------------------------------------------
+    def _fallback(self, obs: Observation, inst: Instance) -> tuple[Plan, int]:
+        """Level 1 shifted previous plan, 2 engine-on QP, 3 safe stopping law."""
+        s = self.settings
+        prev = self.prev_plan
+        if prev is not None and self.plan_age + 2 < len(prev.v_mps):
+            age = self.plan_age + 1
+            v_now, v_next = float(obs.speed_mps), float(prev.v_mps[age + 1])
+            ok = abs(prev.v_mps[age] - v_now) < 0.5
+            gap_next = inst.d0_m + s.dt_s / 2 * (inst.vp_mps[0] + inst.vp_mps[1] - v_now - v_next)
+            ok &= gap_next >= s.d_min_m + s.h_s_s * v_next
+            stop_next = inst.s0_m - s.dt_s / 2 * (v_now + v_next)
+            ok &= stop_next >= 0 and spat.could_stop(stop_next, v_next, s.comfort_decel_mps2 * 1.2)
+            if ok:
+                self.plan_age = age
+                shifted = Plan(prev.v_mps[age:], prev.traction_kN[age:], prev.brake_kN[age:],
+                               prev.engine_on[age:], prev.gap_m[age:], prev.stop_m[age:], status="shifted")
+                shifted.v_mps = np.concatenate([[v_now], shifted.v_mps[1:]])
+                return shifted, 1
+        self.fallback_problem.set(inst)
+        res = solvers.solve(self.fallback_problem, self.fallback_solver, None)
+        if res.usable:
+            plan = self.fallback_problem.plan(res.group)
+            self.prev_plan, self.plan_age = plan, 0
+            return plan, 2
+        self.prev_plan = None
+        return self._safe_stop_plan(obs, inst), 3
+
+    def _safe_stop_plan(self, obs: Observation, inst: Instance) -> Plan:
+        """Brake: at least comfortably, harder when a stop line or the leader demands it."""
+        s = self.settings
+        v = max(float(obs.speed_mps), 0.0)
+        need = s.comfort_decel_mps2
+        if inst.s0_m < FAR_M:
+            need = max(need, v * v / (2 * max(inst.s0_m, 0.1)))
+        if inst.d0_m < FAR_M:
+            vp = float(inst.vp_mps[0])
+            closing = max(v - vp, 0.0)
+            room = max(inst.d0_m - s.d_min_m, 0.1)
+            need = max(need, closing * closing / (2 * room))
+        decel = min(need, s.max_brake_decel_mps2 * 1.5)
+        v1 = max(0.0, v - decel * s.dt_s)
+        N = self.horizon
+        vs = np.concatenate([[v], np.full(N, v1)])
+        brake = np.full(N, self.const.m_eq_t * decel)
+        return Plan(vs, np.zeros(N), brake, np.ones(N) if not self.switching else np.zeros(N),
+                    np.full(N + 1, inst.d0_m), np.full(N + 1, inst.s0_m), status="safe-stop")
+
+
+def make_controller(formulation: str, **settings_kw) -> MPCController:
+    """Convenience: ``make_controller("hmpc", horizon=15, prediction="ftmpc")``."""
+    return MPCController(MPCSettings(formulation=formulation, **settings_kw))

@@ -1,0 +1,108 @@
+"""MPC settings as one validated dataclass: horizon, weights, gaps, limits, solver choice.
+
+Units: weights act on the *scaled* problem (forces kN, power kW, cost kJ, distances m,
+speeds m/s). One set of weights serves every scenario (documented in docs/deviations.md).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+
+from ..errors import InputError
+
+FORMULATIONS = ("hmpc", "baseline")
+PREDICTIONS = ("pmpc", "ftmpc", "constant-accel")
+
+
+@dataclass(frozen=True)
+class Weights:
+    """Cost weights ζ1..ζ6 of paper eq. 7/8/9 (scaled units, cost in kJ)."""
+
+    brake_kN2: float = 0.2          # ζ1 · F_b² : braking wastes kinetic energy
+    switch: float = 8.0             # ζ2 · ε1² : engine on/off switching (kJ per switch)
+    traction_rate_kN2: float = 2.0  # ζ3 · ε2² : traction change above ΔF_t,max per step
+    gap_m2: float = 1.0             # ζ4 · ε3² : gap above the desired d_c (following only)
+    stop_line_m2: float = 0.5       # ζ5 · ε4² : distance to the stop line (stop active only; scaled
+                                    # down as (15 m / s0)² beyond 15 m, see controller)
+    speed_ref_mps2: float = 3.0     # ζ6 · (v − v_ref)² : green-wave tracking (free driving only)
+
+    def __post_init__(self):
+        for f in dataclasses.fields(self):
+            value = getattr(self, f.name)
+            if not (value >= 0.0) or value != value or value == float("inf"):
+                raise InputError(f"weight {f.name} must be a finite number >= 0, got {value}")
+
+
+@dataclass(frozen=True)
+class MPCSettings:
+    """Everything that defines one controller instance.
+
+    Gaps follow paper eq. 6: d_s = d_min + h_s v (hard), d_c = d_max + h_c v (soft).
+    """
+
+    formulation: str = "hmpc"
+    horizon: int = 8
+    dt_s: float = 0.2
+    prediction: str = "pmpc"
+    weights: Weights = field(default_factory=Weights)
+    d_min_m: float = 4.0            # standstill safe gap
+    h_s_s: float = 1.0              # safe time headway
+    d_max_m: float = 10.0           # desired-gap offset
+    h_c_s: float = 2.0              # desired time headway
+    sensor_range_m: float = 100.0   # paper: follow while the leader is within 100 m
+    delta_ft_max_N: float = 1500.0  # ΔF_t,max per step (comfort)
+    max_brake_decel_mps2: float = 3.0   # brake limit F_b,max / m_eq
+    comfort_decel_mps2: float = 1.5     # terminal "can still stop" constraint of the MPC
+    stop_line_margin_m: float = 0.3     # aim the front this far before a red stop line
+    stop_tolerance_m: float = 0.5       # d_m of eq. 8: "close to the line"
+    dwell_s: float = 10.0               # bus-stop dwell (paper s_t)
+    set_speed_mps: float | None = None  # driver's set speed; None = the speed limit
+    green_wave_min_speed_mps: float = 4.0
+    solver: str = "default"             # "default" = fastest exact path installed
+    solver_time_limit_ms: float | None = None
+    aero: str = "fitted"                # "fitted" or "paper" linearization
+    stop_lookahead_m: float = 300.0     # plan stops (lights, bus stops) within this distance
+    max_speed_mps: float = 20.0         # bus top speed cap on top of the speed limits
+
+    def __post_init__(self):
+        if self.formulation not in FORMULATIONS:
+            raise InputError(f"unknown formulation {self.formulation!r}; choose from {', '.join(FORMULATIONS)}")
+        if self.prediction not in PREDICTIONS:
+            raise InputError(f"unknown prediction {self.prediction!r}; choose from {', '.join(PREDICTIONS)}")
+        if not isinstance(self.horizon, int) or not 2 <= self.horizon <= 60:
+            raise InputError(f"horizon must be an integer in [2, 60], got {self.horizon!r}")
+        if not 0.01 <= self.dt_s <= 2.0:
+            raise InputError(f"dt_s must be in [0.01, 2] s, got {self.dt_s}")
+        positive = ("d_min_m", "sensor_range_m", "delta_ft_max_N", "max_brake_decel_mps2",
+                    "comfort_decel_mps2", "stop_tolerance_m")
+        for name in positive:
+            value = getattr(self, name)
+            if not (value > 0.0) or value == float("inf"):
+                raise InputError(f"{name} must be positive and finite, got {value}")
+        for name in ("h_s_s", "h_c_s", "d_max_m", "dwell_s", "stop_line_margin_m", "green_wave_min_speed_mps"):
+            value = getattr(self, name)
+            if not (value >= 0.0) or value == float("inf"):
+                raise InputError(f"{name} must be >= 0 and finite, got {value}")
+        if self.d_max_m + 1e-9 < self.d_min_m or self.h_c_s + 1e-9 < self.h_s_s:
+            raise InputError("the desired gap (d_max, h_c) must not be below the safe gap (d_min, h_s)")
+        if self.comfort_decel_mps2 > self.max_brake_decel_mps2:
+            raise InputError("comfort_decel_mps2 must not exceed max_brake_decel_mps2")
+        if self.solver_time_limit_ms is not None and not 0.1 <= self.solver_time_limit_ms <= 600_000:
+            raise InputError(f"solver time limit must be in [0.1, 600000] ms, got {self.solver_time_limit_ms}")
+        if self.set_speed_mps is not None and not 0.5 <= self.set_speed_mps <= 40:
+            raise InputError(f"set_speed_mps must be in [0.5, 40], got {self.set_speed_mps}")
+        if self.aero not in ("fitted", "paper"):
+            raise InputError(f"aero must be 'fitted' or 'paper', got {self.aero!r}")
+
+    def replace(self, **changes) -> "MPCSettings":
+        """A copy with some fields changed (validated again); ``weights`` may be a dict."""
+        if isinstance(changes.get("weights"), dict):
+            changes["weights"] = dataclasses.replace(self.weights, **changes["weights"])
+        unknown = set(changes) - {f.name for f in dataclasses.fields(self)}
+        if unknown:
+            raise InputError(f"unknown controller setting(s): {', '.join(sorted(unknown))}")
+        return dataclasses.replace(self, **changes)
+
+    def to_dict(self) -> dict:
+        return dataclasses.asdict(self)
