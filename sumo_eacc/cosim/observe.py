@@ -15,7 +15,8 @@ Conventions
   [startPos, endPos] (measured in SUMO 1.28: front at startPos + 9.9 m fails for a 12 m bus), so
   ``BusStopAhead.distance_to_start_m`` is to ``min(startPos + bus length, endPos)``: "front
   inside [start, end]" in the Observation contract then means "SUMO serves the stop".
-* ``dwell_remaining_s`` while SUMO holds the bus at a stop: max(arrival + duration, until) - now.
+* ``dwell_remaining_s`` while SUMO holds the bus at a stop: StopData.duration (SUMO counts it
+  down while the bus stands; measured), or ``until - now`` when later.
 * Lights come from ``cosim.spat_reader.lights_ahead`` (full SPaT windows).
 """
 
@@ -71,6 +72,7 @@ class Sensed:
     dwell_remaining_s: float = 0.0
     min_gap_m: float = 2.5
     length_m: float = 12.0
+    fuel_hbefa_g_s: float = float("nan")  # SUMO's getFuelConsumption (HBEFA4), g/s
 
 
 @dataclass
@@ -246,6 +248,7 @@ class Observer:
             grade_rad=math.radians(float(V.getSlope(v))),
             speed_limit_mps=self.cache.lane_speed(lane) if lane else float("nan"),
             stop_state=int(V.getStopState(v)), min_gap_m=self.min_gap, length_m=self.length,
+            fuel_hbefa_g_s=float(V.getFuelConsumption(v)) / 1000.0,
         )
         lead = V.getLeader(v, self.cfg.sensor_range_m)
         if lead and lead[0] and lead[1] >= -1e9:
@@ -267,10 +270,14 @@ class Observer:
             st.stop_start_m = float(s.startPos)
             st.stop_end_m = float(s.endPos)
             st.stop_duration_s = float(s.duration)
-            st.stop_reached = bool(s.stopFlags & STOP_REACHED) and bool(st.stop_state & STOP_REACHED)
+            # StopData.stopFlags never carries the 'reached' bit in SUMO 1.28; getStopState does.
+            # While stopped, StopData.duration counts down: it is the remaining dwell.
+            st.stop_reached = bool(st.stop_state & STOP_REACHED) and s.arrival > INVALID
             if st.stop_reached:
-                end_t = max(s.arrival + s.duration, s.until if s.until > INVALID else -1e9)
-                st.dwell_remaining_s = max(0.0, float(end_t) - now_s)
+                remaining = float(s.duration)
+                if s.until > INVALID:
+                    remaining = max(remaining, float(s.until) - now_s)
+                st.dwell_remaining_s = max(0.0, remaining)
                 st.stop_dist_to_end_m = st.stop_end_m - lane_pos
             else:
                 d_end = V.getDrivingDistance(v, s.lane.rsplit("_", 1)[0], float(s.endPos))

@@ -1,0 +1,550 @@
+"""The co-simulation loop: SUMO -> observe -> controller -> safety supervisor -> setSpeed -> step.
+
+API
+---
+``run_simulation(scenario, controller_factory, options=RunOptions()) -> RunResult``
+
+* ``controller_factory(vehicle_id) -> controller``; one controller per controlled bus (fleets).
+  A controller has ``step(obs) -> Command``, ``horizon``, ``dt_s``, ``name``, ``reset()``;
+  optional: ``passive = True`` (a SUMO-driven peer: never setSpeed, only observed and logged),
+  ``sumo_args(bus_ids) -> list[str]`` (extra SUMO options, e.g. the GLOSA device),
+  ``settings`` (``d_min_m``, ``h_s_s`` for the safe gap; ``solver``), ``solver`` (name used).
+* The step length is 0.2 s (``RunOptions.step_length_s``); a controller with a larger ``dt_s``
+  (integer multiple) is called every k steps and its command is held.
+
+Speed-mode decision
+-------------------
+Controlled buses run with **speedMode 0**: ``setSpeed`` is obeyed exactly, so SUMO does not
+silently reshape the controller's command by its vType accel/decel limits or Krauss safe speed
+(speedMode 31 would). Safety is then the job of an explicit, controller-independent **safety
+supervisor** in this module, applied to every command before setSpeed:
+
+1. physics: 0 <= v' and v' >= v - b_e·dt (b_e = the bus's emergencyDecel);
+2. gap: v' <= b·(-dt + sqrt(dt² + 2C/b)), C = gap - 1 m + v_l²/(2 b_l): after this step the bus
+   can still stop behind a leader that brakes at its own emergency deceleration (b = 0.9 b_e);
+3. red/amber: once a light ahead is non-green and, at some moment of that non-green interval,
+   ``spat.could_stop(d, v, COMFORT_DECEL_MPS2)`` held (the amber rule the red-light monitor
+   uses), v' is capped so the bus can still stop 0.5 m before the line with b; a bus caught in
+   the dilemma zone is never forced to brake.
+
+A clamp counts ``ev_emergency_brake`` (the start of each supervised episode) and the reason is in
+the ``supervisor`` trace column. SUMO still enforces two things on its own, both detected and
+counted (``ev_sumo_override``: SUMO's speed differs from the one set): it brakes (up to the
+emergency decel) into a planned stop it would otherwise overshoot, and it halts a bus at the end
+of a lane whose stop it overshot. The driver removes a stop the monitor declared missed
+(``replaceStop(.., "")``) so the run continues normally after a miss. Without the supervisor
+(``RunOptions.safety_supervisor=False``, used by tests to prove the monitors) collisions and
+red-light runs are possible.
+
+Bus stops: the controller plans the halt (``BusStopAhead`` gives the window in which SUMO
+registers the stop: the whole bus inside [startPos, endPos]); once SUMO registers it, the driver
+holds speed 0 (mode ``dwell``) until SUMO ends the stop after its duration; a stop SUMO does not
+end within 1 s after the dwell (e.g. triggered) is ``resume``d.
+
+Lead replay: the scenario's lead replays its profile with speedMode 0 (setSpeed each step from
+the profile sampled at sim time - depart time + dt, linear interpolation). After the profile
+ends the lead is handed back to SUMO (speedMode 31). Without a data dir it is an ordinary SUMO
+car. The lead is logged through the same bus model (role ``lead``).
+
+Controller exceptions never crash the run: they are logged (first ones with traceback in the
+run notes), the safe stopping law (−2 m/s² to standstill) is applied, and the step is recorded
+as ``fallback_level`` 3, ``solver_status`` ``error``.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+import traceback
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+import pandas as pd
+
+from ..errors import InputError
+from ..mpc.observation import Command
+from ..scenario import Scenario, load_profile, validate_in_sim
+from . import record
+from .monitors import COMFORT_DECEL_MPS2, BusMonitor, SimEvents, could_stop, signal_class
+from .observe import NetworkCache, Observer, ObserverConfig, make_spat
+
+log = logging.getLogger(__name__)
+
+HBEFA4_BUS = "HBEFA4/UBus_Std_gt15-18t_Euro-VI_A-C"
+SAFE_STOP_DECEL_MPS2 = 2.0
+GAP_MARGIN_M = 1.0
+LINE_MARGIN_M = 0.5
+DEFAULT_D_MIN_M = 4.0   # MPCSettings defaults (paper eq. 6) when a controller has no settings
+DEFAULT_H_S_S = 1.0
+
+
+@dataclass(frozen=True)
+class RunOptions:
+    until_s: float | None = None          # None: the scenario's until_s
+    seed: int = 42
+    step_length_s: float = 0.2
+    prediction: str | None = None         # "pmpc": give the controller the lead's future speeds
+    sensor_range_m: float = 100.0
+    safety_supervisor: bool = True
+    gui: bool = False
+    progress: bool = False
+    out_dir: Path | None = None           # None: do not write files
+    trace_format: str = "parquet"         # parquet | csv
+    sumo_args: tuple[str, ...] = ()
+    record_lead: bool = True
+    run_config: dict = field(default_factory=dict)   # extra, for summary["config"]
+
+
+@dataclass
+class RunResult:
+    trace: pd.DataFrame
+    summary: dict
+    out_dir: Path | None
+    files: dict
+    steps: int
+    wall_s: float
+    loop_steps_per_s: float
+    notes: list[str]
+
+
+@dataclass
+class _Bus:
+    vid: str
+    controller: Any
+    observer: Observer
+    monitor: BusMonitor
+    passive: bool
+    every: int
+    d_min: float
+    h_s: float
+    decel_e: float
+    engine_on: bool = True
+    last_cmd: Command | None = None
+    held_since: float | None = None
+    steps: int = 0
+
+
+@dataclass
+class _Lead:
+    vid: str
+    t_dep: float
+    profile: tuple | None
+    released: bool = False
+    odo0: float = 0.0
+
+
+def _safe_stop(obs, dt: float, status: str = "error") -> Command:
+    v = max(0.0, obs.speed_mps - SAFE_STOP_DECEL_MPS2 * dt)
+    return Command(speed_mps=v, accel_mps2=(v - obs.speed_mps) / dt, traction_N=0.0,
+                   brake_N=float("nan"), engine_on=True, gear=-1, mode="safe-stop",
+                   solve_ms=float("nan"), status=status, fallback_level=3)
+
+
+def _v_stop(C: float, b: float, dt: float) -> float:
+    """Largest v' such that v'·dt + v'²/(2b) <= C (travel one step at v', then brake at b)."""
+    if C <= 0:
+        return 0.0
+    return b * (-dt + math.sqrt(dt * dt + 2.0 * C / b))
+
+
+class Supervisor:
+    """Controller-independent safety clamp (see module doc). One per bus."""
+
+    def __init__(self, decel_e: float, leader_decel):
+        self.b_e = decel_e
+        self.b = 0.9 * decel_e
+        self.leader_decel = leader_decel   # callable(leader_id) -> m/s²
+        self._approach = None
+        self._must_stop = False
+
+    def clamp(self, st, v_cmd: float, dt: float) -> tuple[float, str]:
+        reason = ""
+        v = st.speed_mps
+        lo = max(0.0, v - self.b_e * dt)
+        if not math.isfinite(v_cmd):
+            v_cmd = lo
+            reason = "nan"
+        v_new = min(max(v_cmd, lo), 60.0)
+        if st.leader_id:
+            b_l = self.leader_decel(st.leader_id)
+            C = st.leader_gap_m - GAP_MARGIN_M + st.leader_speed_mps ** 2 / (2.0 * b_l)
+            cap = _v_stop(C, self.b, dt)
+            if v_new > cap + 1e-6:
+                v_new, reason = max(cap, lo), "gap"
+        if st.next_tls:
+            key = (st.next_tls, st.next_tls_link)
+            if signal_class(st.next_tls_state) == "G":
+                self._approach, self._must_stop = None, False
+            else:
+                if self._approach != key:
+                    self._approach, self._must_stop = key, False
+                if could_stop(st.next_tls_distance_m, v, COMFORT_DECEL_MPS2):
+                    self._must_stop = True
+                if self._must_stop:
+                    cap = _v_stop(st.next_tls_distance_m - LINE_MARGIN_M, self.b, dt)
+                    if v_new > cap + 1e-6:
+                        v_new, reason = max(cap, lo), reason or "red"
+        return v_new, reason
+
+
+def _leader_decel_fn(sim):
+    cache: dict[str, float] = {}
+
+    def f(vid: str) -> float:
+        b = cache.get(vid)
+        if b is None:
+            try:
+                b = float(sim.vehicle.getEmergencyDecel(vid))
+            except Exception:  # noqa: BLE001
+                b = 9.0
+            cache[vid] = b = max(b, 1.0)
+        return b
+    return f
+
+
+def _sumo_binary(gui: bool) -> str:
+    import sumo
+
+    name = "sumo-gui" if gui else "sumo"
+    return str(Path(sumo.SUMO_HOME) / "bin" / name)
+
+
+def _fuel_columns(df: pd.DataFrame, notes: list[str]) -> tuple[pd.DataFrame, float | None, str | None]:
+    """Engine-model fuel/traction/brake/gear per row (same core as ``bus.fuel.step_fuel``)."""
+    try:
+        from ..bus import fuel as busfuel
+        from ..bus.model import load_bus_model
+
+        model = load_bus_model()
+    except Exception as exc:  # noqa: BLE001 - a missing model must not lose the run
+        notes.append(f"bus engine model unavailable ({exc}); fuel_g_s is NaN")
+        return df, None, None
+    if len(df) == 0:
+        return df, model.engine.fuel_density_g_per_L, model.engine.source
+    v = df["speed_mps"].to_numpy(float)
+    a = df["accel_mps2"].to_numpy(float)
+    g = np.nan_to_num(df["grade_rad"].to_numpy(float))
+    on = df["engine_on"].to_numpy(bool)
+    core = getattr(busfuel, "_core", None)
+    if core is not None:  # vectorized: identical to step_fuel row by row
+        r = core(model, v, a, g, on)
+        fuel, gear, tr, br = r["fuel"], r["gear"], r["traction"], r["brake"]
+    else:
+        res = [busfuel.step_fuel(model, *x) for x in zip(v, a, g, on)]
+        fuel = np.array([r.fuel_g_s for r in res]); gear = np.array([r.gear for r in res])
+        tr = np.array([r.traction_N for r in res]); br = np.array([r.brake_N for r in res])
+    df = df.copy()
+    df["fuel_g_s"] = np.asarray(fuel, float)
+    df["gear"] = np.asarray(gear, "int64")
+    df["traction_N"] = np.asarray(tr, float)
+    df["brake_N"] = np.asarray(br, float)
+    return df, model.engine.fuel_density_g_per_L, model.engine.source
+
+
+def run_simulation(scenario: Scenario, controller_factory: Callable[[str], Any],
+                   options: RunOptions | None = None) -> RunResult:
+    """Run one co-simulation; write results to ``options.out_dir`` if given (atomically)."""
+    opt = options or RunOptions()
+    if opt.trace_format not in ("parquet", "csv"):
+        raise InputError(f"unknown trace format {opt.trace_format!r}; choose parquet or csv")
+    dt = float(opt.step_length_s)
+    until = float(opt.until_s if opt.until_s is not None else scenario.until_s)
+    if not until > 0:
+        raise InputError(f"--until must be positive, got {until}")
+    notes: list[str] = list(scenario.notes)
+
+    # a probe controller tells us the peer type / extra SUMO args before SUMO starts
+    probe = controller_factory(scenario.bus_ids[0] if scenario.bus_ids else "")
+    extra: list[str] = []
+    if hasattr(probe, "sumo_args"):
+        from .peers import fleet_ids_for_glosa
+
+        extra += list(probe.sumo_args(fleet_ids_for_glosa(scenario)))
+    probe_used = [False]
+
+    lead_profile = load_profile(scenario.lead_profile) if scenario.lead_profile else None
+
+    if opt.gui:
+        import traci as sim
+    else:
+        import libsumo as sim
+    sumo_cmd = [_sumo_binary(opt.gui), "-c", str(scenario.sumocfg), "--step-length", f"{dt:g}",
+           "--seed", str(int(opt.seed)), "--collision.action", "warn", "--collision.mingap-factor", "0",
+           "--collision.check-junctions", "true", "--no-step-log", "true", "--duration-log.disable", "true",
+           "--end", f"{until + 10 * dt:g}"]
+    if not opt.gui:
+        sumo_cmd += ["--no-warnings", "true"]
+    sumo_cmd += extra + list(opt.sumo_args)
+    try:
+        sim.start(sumo_cmd)
+    except Exception as exc:  # noqa: BLE001
+        raise InputError(f"SUMO could not start {scenario.sumocfg.name}: {' '.join(str(exc).split())}") from None
+
+    rec = record.Recorder()
+    buses: dict[str, _Bus] = {}
+    done: set[str] = set()
+    lead: _Lead | None = None
+    wanted = set(scenario.bus_ids)
+    validated = False
+    ctrl_errors = 0
+    steps = 0
+    t_loop = 0.0
+    wall0 = time.perf_counter()
+    cache = NetworkCache(sim)
+    spat = make_spat(sim)
+    leader_decel = _leader_decel_fn(sim)
+    supervisors: dict[str, Supervisor] = {}
+    ctrl_cfg: dict = {}
+    pbar = None
+    try:
+        if opt.progress:
+            from tqdm import tqdm
+
+            pbar = tqdm(total=int(until), unit="sim s", desc=f"{scenario.name}", leave=False)
+        V = sim.vehicle
+
+        def lead_future(leader_id: str, now: float, n: int, step: float):
+            if lead is None or leader_id != lead.vid or lead.profile is None or lead.released:
+                return None
+            tp, vp = lead.profile
+            return np.interp(now - lead.t_dep + step * np.arange(n), tp, vp)
+
+        def is_bus(vid: str) -> bool:
+            if not scenario.buses_all:
+                return vid in wanted
+            if V.getVehicleClass(vid) != "bus":
+                return False
+            return not scenario.bus_line or V.getLine(vid) == scenario.bus_line
+
+        def add_bus(vid: str, now: float) -> None:
+            nonlocal validated
+            if not validated:
+                validate_in_sim(scenario, sim, vid)
+                validated = True
+            if not probe_used[0] and vid == (scenario.bus_ids[0] if scenario.bus_ids else vid):
+                ctrl = probe
+                probe_used[0] = True
+            else:
+                ctrl = controller_factory(vid)
+            ctrl.reset()
+            passive = bool(getattr(ctrl, "passive", False))
+            cdt = float(getattr(ctrl, "dt_s", dt) or dt)
+            every = max(1, int(round(cdt / dt)))
+            if abs(every * dt - cdt) > 1e-6:
+                raise InputError(f"controller dt {cdt} s is not a multiple of the step length {dt} s")
+            settings = getattr(ctrl, "settings", None)
+            d_min = float(getattr(settings, "d_min_m", DEFAULT_D_MIN_M))
+            h_s = float(getattr(settings, "h_s_s", DEFAULT_H_S_S))
+            horizon = int(getattr(ctrl, "horizon", 0) or 0)
+            ocfg = ObserverConfig(sensor_range_m=opt.sensor_range_m, dt_s=cdt,
+                                  future_steps=(horizon + 1) if opt.prediction == "pmpc" else 0)
+            obs = Observer(sim, vid, cache, ocfg, spat=spat, lead_future=lead_future)
+            if V.getEmissionClass(vid) != HBEFA4_BUS:
+                notes.append(f"{vid}: emission class {V.getEmissionClass(vid)} replaced by {HBEFA4_BUS} for fuel_hbefa")
+                V.setEmissionClass(vid, HBEFA4_BUS)
+            if not passive:
+                V.setSpeedMode(vid, 0)
+            decel_e = float(V.getEmergencyDecel(vid))
+            buses[vid] = _Bus(vid, ctrl, obs, BusMonitor(vid), passive, every, d_min, h_s, decel_e)
+            supervisors[vid] = Supervisor(decel_e, leader_decel)
+            if not ctrl_cfg:
+                ctrl_cfg.update(name=getattr(ctrl, "name", type(ctrl).__name__), horizon=horizon, dt_s=cdt,
+                                passive=passive, solver=getattr(ctrl, "solver", None),
+                                settings=(settings.to_dict() if hasattr(settings, "to_dict") else None))
+
+        while True:
+            t0 = time.perf_counter()
+            sim.simulationStep()
+            now = float(sim.simulation.getTime())
+            steps += 1
+            departed = sim.simulation.getDepartedIDList()
+            arrived = frozenset(sim.simulation.getArrivedIDList())
+            ids = frozenset(V.getIDList())
+            cols = tuple((c.collider, c.victim) for c in sim.simulation.getCollisions())
+            ev = SimEvents(now, cols, frozenset(sim.simulation.getStartingTeleportIDList()), arrived, ids)
+            for vid in departed:
+                if vid == scenario.lead_id and lead is None:
+                    lead = _Lead(vid, now, lead_profile, odo0=float(V.getDistance(vid)))
+                    if lead_profile is not None:
+                        V.setSpeedMode(vid, 0)
+                elif vid not in buses and vid not in done and is_bus(vid):
+                    add_bus(vid, now)
+            # vehicles that left
+            for vid in list(buses):
+                if vid not in ids:
+                    if vid not in arrived:
+                        rec.mark_last(vid, "ev_vanished", 1)
+                        notes.append(f"{vid} vanished at t={now:.1f} s without arriving")
+                    done.add(vid)
+                    del buses[vid]
+            # lead replay (speed to reach at the end of the coming step)
+            if lead is not None and lead.vid in ids:
+                if lead.profile is not None and not lead.released:
+                    tp, vp = lead.profile
+                    t_rel = now - lead.t_dep + dt
+                    if t_rel > tp[-1]:
+                        lead.released = True
+                        V.setSpeed(lead.vid, -1)
+                        V.setSpeedMode(lead.vid, 31)
+                        notes.append(f"lead profile ended at t={now:.1f} s; lead handed back to SUMO")
+                    else:
+                        V.setSpeed(lead.vid, float(np.interp(t_rel, tp, vp)))
+                if opt.record_lead:
+                    _record_lead(sim, rec, lead, now, cache)
+            # controlled buses: observe, decide, supervise, apply, monitor, record
+            for vid, b in buses.items():
+                obs, st = b.observer.observe(now)
+                cmd = b.last_cmd
+                if cmd is None or b.steps % b.every == 0:
+                    try:
+                        cmd = b.controller.step(obs)
+                        if not isinstance(cmd, Command) or not math.isfinite(float(cmd.speed_mps)):
+                            raise TypeError(f"controller returned {cmd!r}")
+                    except Exception as exc:  # noqa: BLE001 - never crash the run
+                        ctrl_errors += 1
+                        if ctrl_errors <= 3:
+                            notes.append(f"controller error at t={now:.1f} s for {vid}: {exc!r}\n"
+                                         + traceback.format_exc(limit=6))
+                        log.warning("controller error at t=%.1f for %s: %r", now, vid, exc)
+                        cmd = _safe_stop(obs, dt)
+                b.steps += 1
+                b.last_cmd = cmd
+                applied = float("nan")
+                reason = ""
+                mode = cmd.mode
+                if not b.passive:
+                    v_cmd = float(cmd.speed_mps)
+                    if st.stop_reached:
+                        v_cmd, mode = 0.0, "dwell"
+                        if st.dwell_remaining_s <= 0.0:
+                            b.held_since = b.held_since if b.held_since is not None else now
+                            if now - b.held_since > 1.0:
+                                V.resume(vid)
+                                b.held_since = None
+                        else:
+                            b.held_since = None
+                    if opt.safety_supervisor:
+                        applied, reason = supervisors[vid].clamp(st, v_cmd, dt)
+                    else:
+                        applied = max(0.0, v_cmd)
+                safe_gap = b.d_min + b.h_s * st.speed_mps
+                evs = b.monitor.update(st, ev, safe_gap, reason)
+                if evs["ev_stop_missed"]:
+                    _drop_stop(sim, vid, evs["ev_stop_missed"], notes)
+                if not b.passive:
+                    V.setSpeed(vid, applied)
+                    b.monitor.applied(applied)
+                row = _row(st, "bus", b.engine_on, cmd, mode, applied, reason, safe_gap)
+                row.update(evs)
+                rec.add(row)
+                b.engine_on = True if b.passive else bool(cmd.engine_on)
+            t_loop += time.perf_counter() - t0
+            if pbar is not None:
+                pbar.n = min(int(now), int(until))
+                pbar.refresh() if steps % 50 == 0 else None
+            if now >= until - 1e-9:
+                break
+            if not buses and validated and not scenario.buses_all and wanted <= done | set(buses):
+                break  # every controlled bus has arrived
+            if sim.simulation.getMinExpectedNumber() <= 0:
+                break
+        if not validated:
+            raise InputError(
+                f"bus {', '.join(sorted(wanted)) or '(any of line ' + scenario.bus_line + ')'} never departed "
+                f"by t={until:g} s; check its depart time or raise --until")
+        missing = sorted(wanted - done - set(buses))
+        if missing:
+            notes.append(f"not departed by t={until:g} s: {', '.join(missing)}")
+    finally:
+        if pbar is not None:
+            pbar.close()
+        try:
+            sim.close()
+        except Exception:  # noqa: BLE001
+            pass
+
+    trace = rec.frame()
+    trace, density, ref_map = _fuel_columns(trace, notes)
+    config = {
+        "scenario": scenario.to_dict(),
+        "controller": ctrl_cfg,
+        "step_length_s": dt,
+        "until_s": until,
+        "seed": int(opt.seed),
+        "prediction": opt.prediction,
+        "sensor_range_m": opt.sensor_range_m,
+        "safety_supervisor": opt.safety_supervisor,
+        "speed_mode": 0,
+        "sumo_command": sumo_cmd[1:],
+        "trace_format": opt.trace_format,
+        "fuel_density_g_per_L": density,
+        "engine_reference_map": ref_map,
+        "solver": ctrl_cfg.get("solver"),
+        **opt.run_config,
+    }
+    summary = record.summarize(trace, config)
+    wall = time.perf_counter() - wall0
+    files: dict = {}
+    if opt.out_dir is not None:
+        notes_text = "\n".join(notes) + ("\n" if notes else "")
+        files = record.write_results(Path(opt.out_dir), trace, summary, opt.trace_format,
+                                     extra={"notes.txt": notes_text} if notes else None)
+    return RunResult(trace=trace, summary=summary, out_dir=Path(opt.out_dir) if opt.out_dir else None,
+                     files=files, steps=steps, wall_s=wall,
+                     loop_steps_per_s=steps / t_loop if t_loop > 0 else float("nan"), notes=notes)
+
+
+def _drop_stop(sim, vid: str, stop_id: str, notes: list[str]) -> None:
+    """Remove a missed stop from SUMO's plan so SUMO does not force a halt at the lane end."""
+    try:
+        stops = sim.vehicle.getStops(vid, 1)
+        if stops and (stops[0].stoppingPlaceID == stop_id or not stops[0].stoppingPlaceID):
+            sim.vehicle.replaceStop(vid, 0, "")
+            notes.append(f"{vid}: missed stop {stop_id} removed from SUMO's plan")
+    except Exception as exc:  # noqa: BLE001
+        notes.append(f"{vid}: could not remove missed stop {stop_id}: {exc}")
+
+
+def _row(st, role: str, engine_on: bool, cmd: Command | None, mode: str, applied: float,
+         reason: str, safe_gap: float) -> dict:
+    nan = float("nan")
+    return {
+        "time_s": st.time_s, "vehicle_id": st.vehicle_id, "role": role, "edge": st.edge,
+        "lane_pos_m": st.lane_pos_m, "distance_m": st.distance_m, "speed_mps": st.speed_mps,
+        "accel_mps2": st.accel_mps2, "grade_rad": st.grade_rad, "speed_limit_mps": st.speed_limit_mps,
+        "traction_N": nan, "brake_N": nan, "engine_on": engine_on, "gear": -1, "fuel_g_s": nan,
+        "fuel_hbefa_g_s": st.fuel_hbefa_g_s,
+        "leader_id": st.leader_id, "leader_gap_m": st.leader_gap_m, "leader_speed_mps": st.leader_speed_mps,
+        "v_ref_mps": cmd.v_ref_mps if cmd else nan, "mode": mode,
+        "next_tls": st.next_tls, "next_tls_state": st.next_tls_state,
+        "next_tls_distance_m": st.next_tls_distance_m, "stop_id": st.stop_id,
+        "dwell_remaining_s": st.dwell_remaining_s,
+        "cmd_speed_mps": cmd.speed_mps if cmd else nan, "applied_speed_mps": applied,
+        "supervisor": reason, "solve_ms": cmd.solve_ms if cmd else nan,
+        "solver_status": cmd.status if cmd else "", "fallback_level": cmd.fallback_level if cmd else 0,
+        "safe_gap_m": safe_gap,
+    }
+
+
+def _record_lead(sim, rec: record.Recorder, lead: _Lead, now: float, cache: NetworkCache) -> None:
+    from .monitors import empty_events
+    from .observe import Sensed
+
+    V = sim.vehicle
+    v = lead.vid
+    lane = V.getLaneID(v)
+    st = Sensed(vehicle_id=v, time_s=now, edge=V.getRoadID(v), lane=lane, lane_pos_m=V.getLanePosition(v),
+                route_index=V.getRouteIndex(v), route_pos_m=float("nan"),
+                distance_m=float(V.getDistance(v)) - lead.odo0, speed_mps=V.getSpeed(v),
+                accel_mps2=V.getAcceleration(v), grade_rad=math.radians(V.getSlope(v)),
+                speed_limit_mps=cache.lane_speed(lane) if lane else float("nan"), stop_state=0)
+    st.fuel_hbefa_g_s = V.getFuelConsumption(v) / 1000.0
+    mode = "replay" if lead.profile is not None and not lead.released else "sumo"
+    row = _row(st, "lead", True, None, mode, float("nan"), "", float("nan"))
+    ev = empty_events()
+    ev["ev_collision"] = 0
+    row.update(ev)
+    rec.add(row)

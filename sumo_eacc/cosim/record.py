@@ -1,0 +1,272 @@
+"""Per-step trace, the summary computed from it, and atomic result files.
+
+Row semantics (one row per vehicle per 0.2 s step, at ``time_s`` = SUMO time after the step):
+kinematics (``speed_mps``, ``accel_mps2`` = SUMO's acceleration over the step that just ended),
+``engine_on`` (the engine state in effect over that step, i.e. commanded one step earlier),
+and the fuel columns describe the step that *ended* at ``time_s``; the command columns
+(``cmd_speed_mps``, ``applied_speed_mps``, ``v_ref_mps``, ``mode``, ``solve_ms``,
+``solver_status``, ``fallback_level``) are the decision taken *at* ``time_s``. Fuel of a run is
+therefore ``sum(fuel_g_s) * step_length``. ``role`` is ``bus`` (controlled or peer) or ``lead``.
+
+``summarize(trace, config)`` needs only the trace and the run config, so a trace alone can be
+re-summarized. ``write_results`` writes ``trace.parquet`` (or ``.csv``) and ``summary.json``
+into temp files in the output folder and moves them into place with ``os.replace`` while
+SIGINT is deferred: an interrupted run leaves the previous complete results or the new ones.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import signal
+import tempfile
+import threading
+from contextlib import contextmanager
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .monitors import EVENT_COLUMNS
+
+TRACE_COLUMNS = (
+    "time_s", "vehicle_id", "role", "edge", "lane_pos_m", "distance_m", "speed_mps", "accel_mps2",
+    "grade_rad", "speed_limit_mps", "traction_N", "brake_N", "engine_on", "gear", "fuel_g_s",
+    "fuel_hbefa_g_s", "leader_id", "leader_gap_m", "leader_speed_mps", "v_ref_mps", "mode",
+    "next_tls", "next_tls_state", "next_tls_distance_m", "stop_id", "dwell_remaining_s",
+    "cmd_speed_mps", "applied_speed_mps", "supervisor", "solve_ms", "solver_status",
+    "fallback_level", "safe_gap_m",
+) + EVENT_COLUMNS
+
+DIESEL_DENSITY_G_PER_L = 832.0
+
+
+class Recorder:
+    """Collects trace rows (column lists; cheap appends)."""
+
+    def __init__(self):
+        self.rows: list[dict] = []
+
+    def add(self, row: dict) -> None:
+        self.rows.append(row)
+
+    def mark_last(self, vehicle_id: str, column: str, value) -> bool:
+        for row in reversed(self.rows):
+            if row["vehicle_id"] == vehicle_id:
+                row[column] = value
+                return True
+        return False
+
+    def frame(self) -> pd.DataFrame:
+        df = pd.DataFrame.from_records(self.rows, columns=list(TRACE_COLUMNS))
+        return normalize_trace(df)
+
+
+_STR_COLS = ("vehicle_id", "role", "edge", "leader_id", "mode", "next_tls", "next_tls_state",
+             "stop_id", "supervisor", "solver_status", "ev_stop_served", "ev_stop_missed")
+_INT_COLS = ("gear", "fallback_level", "ev_collision", "ev_red_light", "ev_stop_at_red",
+             "ev_emergency_brake", "ev_sumo_override", "ev_teleport", "ev_vanished", "ev_cut_in",
+             "ev_leader_vanished")
+_BOOL_COLS = ("engine_on", "speeding")
+
+
+def normalize_trace(df: pd.DataFrame) -> pd.DataFrame:
+    """Fixed dtypes (also after a CSV round trip: empty strings come back as NaN)."""
+    df = df.copy()
+    for c in _STR_COLS:
+        if c in df:
+            df[c] = df[c].fillna("").astype(str)
+    for c in _INT_COLS:
+        if c in df:
+            df[c] = pd.to_numeric(df[c], errors="coerce").fillna(0).astype("int64")
+    for c in _BOOL_COLS:
+        if c in df:
+            col = df[c]
+            if col.dtype == object:
+                col = col.map(lambda x: str(x).lower() in ("true", "1", "1.0"))
+            df[c] = col.fillna(False).astype(bool)
+    for c in df.columns:
+        if c not in _STR_COLS and c not in _INT_COLS and c not in _BOOL_COLS:
+            df[c] = pd.to_numeric(df[c], errors="coerce").astype("float64")
+    return df
+
+
+def read_trace(path: Path) -> pd.DataFrame:
+    path = Path(path)
+    if path.suffix == ".csv":
+        return normalize_trace(pd.read_csv(path, keep_default_na=True))
+    return normalize_trace(pd.read_parquet(path))
+
+
+# ------------------------------------------------------------------------------------ summary
+def _f(x):
+    """JSON-safe float (NaN/inf -> None), rounded to stable 9 significant digits."""
+    if x is None:
+        return None
+    x = float(x)
+    if not math.isfinite(x):
+        return None
+    return float(f"{x:.9g}")
+
+
+def _vehicle_summary(df: pd.DataFrame, dt: float, density: float) -> dict:
+    dist_km = float(df["distance_m"].max() - df["distance_m"].min()) / 1000.0 if len(df) else 0.0
+    fuel = float(np.nansum(df["fuel_g_s"].to_numpy())) * dt
+    fuel_known = bool(df["fuel_g_s"].notna().any())
+    hbefa = float(np.nansum(df["fuel_hbefa_g_s"].to_numpy())) * dt
+    margin = df["gap_margin_m"].to_numpy()
+    margin = margin[np.isfinite(margin)]
+    solve = df["solve_ms"].to_numpy()
+    solve = solve[np.isfinite(solve)]
+    levels = df["fallback_level"].to_numpy()
+    by_level = {str(k): int((levels == k).sum()) for k in (1, 2, 3)}
+    served = [s for s in df["ev_stop_served"] if s]
+    missed = [s for s in df["ev_stop_missed"] if s]
+    out = {
+        "distance_km": _f(dist_km),
+        "trip_time_s": _f(len(df) * dt),
+        "fuel_g": _f(fuel) if fuel_known else None,
+        "fuel_l_per_100km": _f(fuel / density / dist_km * 100.0) if fuel_known and dist_km > 0 else None,
+        "fuel_hbefa_g": _f(hbefa),
+        "engine_off_time_s": _f(float((~df["engine_on"]).sum()) * dt),
+        "collisions": int(df["ev_collision"].sum()),
+        "red_light_violations": int(df["ev_red_light"].sum()),
+        "bus_stops_served": len(served),
+        "bus_stops_missed": len(missed),
+        "served_stops": served,
+        "missed_stops": missed,
+        "stops_at_red": int(df["ev_stop_at_red"].sum()),
+        "min_gap_margin_m": _f(margin.min()) if len(margin) else None,
+        "emergency_brakes": int(df["ev_emergency_brake"].sum()),
+        "sumo_overrides": int(df["ev_sumo_override"].sum()),
+        "speeding_time_s": _f(float(df["speeding"].sum()) * dt),
+        "teleports": int(df["ev_teleport"].sum()),
+        "vanished": int(df["ev_vanished"].sum()),
+        "cut_ins": int(df["ev_cut_in"].sum()),
+        "leader_vanished": int(df["ev_leader_vanished"].sum()),
+        "fallbacks": {"total": int((levels > 0).sum()), "by_level": by_level},
+        "solve_ms": {
+            "median": _f(np.median(solve)) if len(solve) else None,
+            "p95": _f(np.percentile(solve, 95)) if len(solve) else None,
+            "max": _f(solve.max()) if len(solve) else None,
+        },
+    }
+    return out
+
+
+_SUM_KEYS = ("distance_km", "fuel_g", "fuel_hbefa_g", "engine_off_time_s", "collisions",
+             "red_light_violations", "bus_stops_served", "bus_stops_missed", "stops_at_red",
+             "emergency_brakes", "sumo_overrides", "speeding_time_s", "teleports", "vanished",
+             "cut_ins", "leader_vanished")
+
+
+def summarize(trace: pd.DataFrame, config: dict, versions: dict | None = None) -> dict:
+    """The run summary, from the trace and the run config only (see module doc).
+
+    Top-level metrics are fleet totals (sums; min for the gap margin; trip time = the longest);
+    ``buses`` lists each bus. ``lead`` is the lead's own trace through the same bus model.
+    """
+    trace = normalize_trace(trace)
+    dt = float(config.get("step_length_s", 0.2))
+    density = float(config.get("fuel_density_g_per_L") or DIESEL_DENSITY_G_PER_L)
+    buses_df = trace[trace["role"] == "bus"]
+    per_bus = []
+    for vid, df in buses_df.groupby("vehicle_id", sort=False):
+        s = _vehicle_summary(df, dt, density)
+        per_bus.append({"vehicle_id": vid, **s})
+    out: dict = {}
+    if per_bus:
+        for k in _SUM_KEYS:
+            vals = [b[k] for b in per_bus]
+            out[k] = None if any(v is None for v in vals) else _f(sum(vals)) if isinstance(vals[0], float) else sum(vals)
+        out["trip_time_s"] = _f(max(b["trip_time_s"] for b in per_bus))
+        fuel, dist = out["fuel_g"], out["distance_km"]
+        out["fuel_l_per_100km"] = _f(fuel / density / dist * 100.0) if fuel is not None and dist else None
+        margins = [b["min_gap_margin_m"] for b in per_bus if b["min_gap_margin_m"] is not None]
+        out["min_gap_margin_m"] = _f(min(margins)) if margins else None
+        levels = buses_df["fallback_level"].to_numpy()
+        out["fallbacks"] = {"total": int((levels > 0).sum()),
+                            "by_level": {str(k): int((levels == k).sum()) for k in (1, 2, 3)}}
+        solve = buses_df["solve_ms"].to_numpy()
+        solve = solve[np.isfinite(solve)]
+        out["solve_ms"] = {"median": _f(np.median(solve)) if len(solve) else None,
+                           "p95": _f(np.percentile(solve, 95)) if len(solve) else None,
+                           "max": _f(solve.max()) if len(solve) else None}
+        out["served_stops"] = [s for b in per_bus for s in b["served_stops"]]
+        out["missed_stops"] = [s for b in per_bus for s in b["missed_stops"]]
+    lead_df = trace[trace["role"] == "lead"]
+    if len(lead_df):
+        ls = _vehicle_summary(lead_df, dt, density)
+        out["lead"] = {"vehicle_id": str(lead_df["vehicle_id"].iloc[0]), "fuel_g": ls["fuel_g"],
+                       "distance_km": ls["distance_km"], "fuel_l_per_100km": ls["fuel_l_per_100km"],
+                       "collisions": ls["collisions"]}
+    else:
+        out["lead"] = None
+    out["buses"] = per_bus
+    out["n_buses"] = len(per_bus)
+    if versions is None:
+        from ..provenance import versions as _versions
+
+        versions = _versions(config.get("solver"))
+    out["versions"] = versions
+    out["config"] = config
+    return out
+
+
+# ------------------------------------------------------------------------------ atomic write
+@contextmanager
+def deferred_sigint():
+    """Hold Ctrl-C until the block is done (only possible in the main thread)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    got = []
+    old = signal.signal(signal.SIGINT, lambda *a: got.append(a))
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
+        if got:
+            raise KeyboardInterrupt
+
+
+def _tmp(out_dir: Path, name: str) -> Path:
+    fd, path = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=out_dir)
+    os.close(fd)
+    return Path(path)
+
+
+def write_results(out_dir: Path, trace: pd.DataFrame, summary: dict, trace_format: str = "parquet",
+                  extra: dict[str, str] | None = None) -> dict[str, Path]:
+    """Write trace + summary (+ extra text files) atomically; returns the final paths."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    trace_name = "trace.parquet" if trace_format == "parquet" else "trace.csv"
+    other = "trace.csv" if trace_format == "parquet" else "trace.parquet"
+    temps: dict[str, Path] = {}
+    try:
+        t = temps[trace_name] = _tmp(out_dir, trace_name)
+        if trace_format == "parquet":
+            trace.to_parquet(t, index=False)
+        else:
+            trace.to_csv(t, index=False)
+        for name, text in (extra or {}).items():
+            p = temps[name] = _tmp(out_dir, name)
+            p.write_text(text)
+        s = temps["summary.json"] = _tmp(out_dir, "summary.json")
+        s.write_text(json.dumps(summary, indent=2, sort_keys=False, allow_nan=False) + "\n")
+        with deferred_sigint():
+            # summary.json last: its presence marks a complete result set
+            stale = out_dir / "summary.json"
+            if stale.exists():
+                stale.unlink()
+            if (out_dir / other).exists():
+                (out_dir / other).unlink()
+            for name in [n for n in temps if n != "summary.json"] + ["summary.json"]:
+                os.replace(temps[name], out_dir / name)
+    finally:
+        for p in temps.values():
+            if p.exists():
+                p.unlink()
+    return {name: out_dir / name for name in temps}

@@ -1,0 +1,67 @@
+"""What produced a result: package versions, solvers, git commit (for ``summary.json``)."""
+
+from __future__ import annotations
+
+import platform
+import subprocess
+from functools import lru_cache
+from importlib import metadata
+
+from .config import REPO_ROOT
+
+
+def _version(dist: str) -> str | None:
+    try:
+        return metadata.version(dist)
+    except metadata.PackageNotFoundError:
+        return None
+
+
+@lru_cache(maxsize=1)
+def git_commit() -> dict | None:
+    """{'commit': sha, 'dirty': bool} of the repository, or None outside a git checkout."""
+    try:
+        sha = subprocess.run(["git", "-C", str(REPO_ROOT), "rev-parse", "HEAD"], capture_output=True,
+                             text=True, timeout=5)
+        if sha.returncode != 0:
+            return None
+        st = subprocess.run(["git", "-C", str(REPO_ROOT), "status", "--porcelain", "--untracked-files=no"],
+                            capture_output=True, text=True, timeout=5)
+        return {"commit": sha.stdout.strip(), "dirty": bool(st.stdout.strip())}
+    except (OSError, subprocess.SubprocessError):
+        return None
+
+
+@lru_cache(maxsize=1)
+def installed_solvers() -> tuple[str, ...]:
+    try:
+        import cvxpy
+
+        return tuple(sorted(cvxpy.installed_solvers()))
+    except Exception:  # noqa: BLE001 - provenance must never fail a run
+        return ()
+
+
+def versions(solver_used: str | None = None, with_solvers: bool = True) -> dict:
+    """Versions of everything that can change a result."""
+    from . import __version__
+
+    out = {
+        "sumo-eacc": __version__,
+        "python": platform.python_version(),
+        "sumo": _version("eclipse-sumo"),
+        "libsumo": _version("libsumo"),
+        "sumolib": _version("sumolib"),
+        "cvxpy": _version("cvxpy"),
+        "numpy": _version("numpy"),
+        "pandas": _version("pandas"),
+        "pyarrow": _version("pyarrow"),
+        "solvers_installed": list(installed_solvers()) if with_solvers else None,
+        "solver_used": solver_used,
+        "git": git_commit(),
+    }
+    for dist in ("pyscipopt", "daqp", "gurobipy", "highspy"):
+        v = _version(dist)
+        if v:
+            out[dist] = v
+    return out
