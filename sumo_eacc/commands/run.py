@@ -1,11 +1,180 @@
-"""`sumo-eacc run` (not implemented yet)."""
+"""`sumo-eacc run SCENARIO --controller {hmpc,baseline,sumo,glosa}`: one co-simulation.
+
+SCENARIO is a scenario folder (with scenario.toml), a network name under ``networks/``, or any
+``.sumocfg``. Results go to ``--out`` (default ``out/<scenario>-<controller>-N<h>``):
+``trace.parquet`` (or ``.csv``), ``summary.json`` (computed from the trace) and ``notes.txt``.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
 
 from ..errors import InputError
 
+CONTROLLERS = ("hmpc", "baseline", "sumo", "glosa")
+PREDICTIONS = ("pmpc", "ftmpc", "constant-accel")
+KNOWN_SOLVERS = ("default", "DAQP_BNB", "GUROBI", "SCIP", "CLARABEL", "OSQP", "DAQP", "HIGHS", "ECOS")
+MAX_HORIZON = 60
+
 
 def add_arguments(parser):
-    parser.add_argument("rest", nargs="*")
+    parser.add_argument("scenario", metavar="SCENARIO", help="scenario folder, network name or .sumocfg")
+    parser.add_argument("--controller", default="hmpc", help=f"one of {', '.join(CONTROLLERS)} (default hmpc)")
+    parser.add_argument("--horizon", default=None, help="MPC horizon N in steps (default 8)")
+    parser.add_argument("--prediction", default=None, help=f"lead prediction: {', '.join(PREDICTIONS)} (default pmpc)")
+    parser.add_argument("--solver", default=None, help="solver name (default: fastest exact installed)")
+    parser.add_argument("--solver-time-limit-ms", default=None, metavar="X", help="solver time limit per step")
+    parser.add_argument("--until", default=None, metavar="S", help="simulation end time in s (default: scenario)")
+    grp = parser.add_mutually_exclusive_group()
+    grp.add_argument("--bus", default=None, metavar="ID", help="control this bus")
+    grp.add_argument("--buses", default=None, metavar="all", help="'all': control every bus of the line")
+    parser.add_argument("--out", default=None, metavar="DIR", help="output folder")
+    parser.add_argument("--seed", default="42", metavar="S", help="SUMO random seed (default 42)")
+    parser.add_argument("--trace-format", default="parquet", help="parquet (default) or csv")
+    parser.add_argument("--gui", action="store_true", help="run sumo-gui through TraCI")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar, no table")
 
 
-def main(args):
-    raise InputError("'run' is not implemented yet")
+def _number(name: str, text, kind=float, lo=None, hi=None, lo_open=False):
+    if text is None:
+        return None
+    try:
+        value = kind(text)
+    except (TypeError, ValueError):
+        raise InputError(f"{name} must be {'an integer' if kind is int else 'a number'}, got {text!r}") from None
+    if isinstance(value, float) and not math.isfinite(value):
+        raise InputError(f"{name} must be finite, got {text!r}")
+    if lo is not None and (value <= lo if lo_open else value < lo):
+        raise InputError(f"{name} must be {'>' if lo_open else '>='} {lo}, got {text}")
+    if hi is not None and value > hi:
+        raise InputError(f"{name} must be <= {hi}, got {text}")
+    return value
+
+
+def validate(args) -> dict:
+    """All option checks, before anything is loaded or started. Returns normalized values."""
+    ctrl = str(args.controller).lower()
+    if ctrl not in CONTROLLERS:
+        raise InputError(f"unknown controller {args.controller!r}; choose from {', '.join(CONTROLLERS)}")
+    horizon = _number("--horizon", args.horizon, int, lo=1)
+    if horizon is not None and horizon > MAX_HORIZON:
+        raise InputError(f"--horizon {horizon} is absurd (max {MAX_HORIZON} steps = {MAX_HORIZON * 0.2:g} s)")
+    if horizon is not None and horizon < 2:
+        raise InputError(f"--horizon must be at least 2, got {horizon}")
+    pred = args.prediction
+    if pred is not None and pred not in PREDICTIONS:
+        raise InputError(f"unknown prediction {pred!r}; choose from {', '.join(PREDICTIONS)}")
+    solver = args.solver
+    if solver is not None:
+        if solver.upper() not in {s.upper() for s in KNOWN_SOLVERS}:
+            raise InputError(f"unknown solver {solver!r}; choose from {', '.join(KNOWN_SOLVERS)}")
+    tl = _number("--solver-time-limit-ms", args.solver_time_limit_ms, float, lo=0, hi=600_000, lo_open=True)
+    until = _number("--until", args.until, float, lo=0, hi=1e6, lo_open=True)
+    seed = _number("--seed", args.seed, int, lo=0, hi=2**31 - 1)
+    if args.trace_format not in ("parquet", "csv"):
+        raise InputError(f"unknown trace format {args.trace_format!r}; choose parquet or csv")
+    if args.buses is not None and args.buses != "all":
+        raise InputError(f"--buses takes only 'all', got {args.buses!r}")
+    if ctrl in ("sumo", "glosa"):
+        for name, val in (("--horizon", horizon), ("--prediction", pred), ("--solver", solver),
+                          ("--solver-time-limit-ms", tl)):
+            if val is not None:
+                raise InputError(f"{name} has no meaning for the '{ctrl}' peer (SUMO drives the bus)")
+    return dict(controller=ctrl, horizon=horizon, prediction=pred, solver=solver, time_limit_ms=tl,
+                until=until, seed=seed)
+
+
+def controller_factory(ctrl: str, horizon, prediction, solver, time_limit_ms, overrides: dict):
+    """A factory ``vehicle_id -> controller`` (MPC settings built and validated once)."""
+    if ctrl in ("sumo", "glosa"):
+        from ..cosim.peers import make_peer
+
+        make_peer(ctrl)
+        return (lambda vid: make_peer(ctrl)), None
+    from ..mpc import controller as mpc_controller
+    from ..mpc.settings import MPCSettings
+
+    kw = dict(overrides)
+    kw["formulation"] = ctrl
+    if horizon is not None:
+        kw["horizon"] = horizon
+    if prediction is not None:
+        kw["prediction"] = prediction
+    if solver is not None:
+        kw["solver"] = solver
+    if time_limit_ms is not None:
+        kw["solver_time_limit_ms"] = time_limit_ms
+    settings = MPCSettings().replace(**kw)
+    cls = getattr(mpc_controller, "MPCController", None)
+    if cls is None:  # pragma: no cover - older layout: one class per formulation
+        cls = mpc_controller.HMPCController if ctrl == "hmpc" else mpc_controller.BaselineController
+    first = [cls(settings)]  # built now: a bad solver is an input error before SUMO starts
+
+    def factory(vid):
+        return first.pop() if first else cls(settings)
+    return factory, settings
+
+
+def _fmt(v, unit="", nd=2):
+    if v is None:
+        return "n/a"
+    if isinstance(v, float):
+        return f"{v:.{nd}f}{unit}"
+    return f"{v}{unit}"
+
+
+def summary_table(s: dict) -> str:
+    rows = [
+        ("buses", s.get("n_buses")),
+        ("distance", _fmt(s.get("distance_km"), " km", 3)),
+        ("trip time", _fmt(s.get("trip_time_s"), " s", 1)),
+        ("fuel (engine model)", _fmt(s.get("fuel_g"), " g", 1) + f"  ({_fmt(s.get('fuel_l_per_100km'), ' L/100km', 1)})"),
+        ("fuel (SUMO HBEFA4)", _fmt(s.get("fuel_hbefa_g"), " g", 1)),
+        ("engine off", _fmt(s.get("engine_off_time_s"), " s", 1)),
+        ("collisions", s.get("collisions")),
+        ("red-light violations", s.get("red_light_violations")),
+        ("bus stops served/missed", f"{s.get('bus_stops_served')}/{s.get('bus_stops_missed')}"),
+        ("stops at red", s.get("stops_at_red")),
+        ("min gap margin", _fmt(s.get("min_gap_margin_m"), " m")),
+        ("emergency brakes", s.get("emergency_brakes")),
+        ("SUMO overrides", s.get("sumo_overrides")),
+        ("fallbacks", (s.get("fallbacks") or {}).get("total")),
+        ("solve ms median/p95/max", "/".join(_fmt((s.get("solve_ms") or {}).get(k), "", 1) for k in ("median", "p95", "max"))),
+    ]
+    if s.get("lead"):
+        rows.append(("lead fuel (bus model)", _fmt(s["lead"].get("fuel_g"), " g", 1)
+                     + f" over {_fmt(s['lead'].get('distance_km'), ' km', 3)}"))
+    width = max(len(k) for k, _ in rows)
+    return "\n".join(f"{k:<{width}}  {v}" for k, v in rows)
+
+
+def main(args) -> int:
+    v = validate(args)
+    from ..cosim.driver import RunOptions, run_simulation
+    from ..scenario import load_scenario
+
+    scenario = load_scenario(args.scenario, bus=args.bus, buses_all=args.buses == "all")
+    factory, settings = controller_factory(v["controller"], v["horizon"], v["prediction"], v["solver"],
+                                           v["time_limit_ms"], scenario.controller_overrides
+                                           if v["controller"] in ("hmpc", "baseline") else {})
+    h = settings.horizon if settings is not None else 0
+    out = Path(args.out) if args.out else Path("out") / f"{scenario.name}-{v['controller']}-N{h}"
+    prediction = settings.prediction if settings is not None else None
+    run_config = {
+        "command": "sumo-eacc run " + " ".join(sys.argv[2:]) if len(sys.argv) > 2 else "sumo-eacc run",
+        "controller_name": v["controller"], "horizon": h, "solver_requested": v["solver"],
+        "solver_time_limit_ms": v["time_limit_ms"], "settings": settings.to_dict() if settings else None,
+    }
+    opts = RunOptions(until_s=v["until"], seed=v["seed"], prediction=prediction, gui=args.gui,
+                      progress=not args.quiet and sys.stderr.isatty(), out_dir=out,
+                      trace_format=args.trace_format, run_config=run_config)
+    result = run_simulation(scenario, factory, opts)
+    if not args.quiet:
+        for n in result.notes:
+            print(f"note: {n.splitlines()[0]}", file=sys.stderr)
+        print(summary_table(result.summary))
+        print(f"results: {out}/ ({', '.join(sorted(result.files))}); {result.steps} steps, "
+              f"{result.wall_s:.1f} s wall, loop {result.loop_steps_per_s:.0f} steps/s")
+    return 0

@@ -1,0 +1,117 @@
+"""Monitors must be known to work: a deliberately bad controller trips them (in SUMO, in a
+subprocess: libsumo is one simulation per process), and unit checks on synthetic states."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from sumo_eacc.cosim.monitors import BusMonitor, SimEvents
+from sumo_eacc.cosim.observe import Sensed
+from sumo_eacc.mpc.observation import Command
+
+HERE = Path(__file__).resolve().parent
+
+
+class AlwaysFast:
+    """Test-only bad controller: always 15 m/s, ignores leaders, lights and stops."""
+
+    name = "always-fast"
+    horizon = 0
+    dt_s = 0.2
+
+    def reset(self):
+        pass
+
+    def step(self, obs):
+        return Command(speed_mps=15.0, accel_mps2=0.0, traction_N=0.0, brake_N=0.0, engine_on=True,
+                       gear=-1, mode="bad")
+
+
+def _run_bad(supervisor: bool, until: float = 300.0) -> dict:
+    code = f"""
+import json, sys
+sys.path.insert(0, {str(HERE)!r})
+from test_monitors import AlwaysFast
+from sumo_eacc.scenario import load_scenario
+from sumo_eacc.cosim.driver import run_simulation, RunOptions
+sc = load_scenario("paper_corridor")
+r = run_simulation(sc, lambda vid: AlwaysFast(), RunOptions(until_s={until}, safety_supervisor={supervisor}))
+print(json.dumps(r.summary, default=str))
+"""
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr[-2000:]
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+@pytest.mark.sumo
+def test_bad_controller_trips_monitors():
+    s = _run_bad(supervisor=False)
+    assert s["collisions"] >= 1
+    assert s["red_light_violations"] >= 1
+    assert s["bus_stops_missed"] >= 1 and "BS2" in s["missed_stops"]
+    assert s["min_gap_margin_m"] < 0
+
+
+@pytest.mark.sumo
+def test_supervisor_prevents_collisions_and_red_runs():
+    s = _run_bad(supervisor=True)
+    assert s["collisions"] == 0
+    assert s["red_light_violations"] == 0
+    assert s["emergency_brakes"] >= 1
+
+
+# ---------------------------------------------------------------- synthetic, no SUMO
+def _st(t, pos, v, **kw) -> Sensed:
+    base = dict(vehicle_id="bus", time_s=t, edge="e1", lane="e1_0", lane_pos_m=pos, route_index=0,
+                route_pos_m=pos, distance_m=pos, speed_mps=v, accel_mps2=0.0, grade_rad=0.0,
+                speed_limit_mps=13.9, stop_state=0)
+    base.update(kw)
+    return Sensed(**base)
+
+
+def _ev(t, ids=("bus",), collisions=()):
+    return SimEvents(t, tuple(collisions), frozenset(), frozenset(), frozenset(ids))
+
+
+def test_red_light_crossing_counts_only_if_it_could_stop():
+    m = BusMonitor("bus")
+    # far from a red light: could stop -> crossing later is a violation
+    m.update(_st(0, 0, 10, next_tls="T", next_tls_link=0, next_tls_state="r", next_tls_distance_m=80), _ev(0))
+    m.update(_st(0.2, 78, 10, next_tls="T", next_tls_link=0, next_tls_state="r", next_tls_distance_m=1.0), _ev(0.2))
+    ev = m.update(_st(0.4, 80, 10), _ev(0.4))
+    assert ev["ev_red_light"] == 1
+    # dilemma zone: amber appears 5 m ahead at 12 m/s, cannot stop at 2 m/s² -> no violation
+    m = BusMonitor("bus")
+    m.update(_st(0, 0, 12, next_tls="T", next_tls_link=0, next_tls_state="G", next_tls_distance_m=7), _ev(0))
+    m.update(_st(0.2, 2, 12, next_tls="T", next_tls_link=0, next_tls_state="y", next_tls_distance_m=5), _ev(0.2))
+    ev = m.update(_st(0.4, 8, 12), _ev(0.4))
+    assert ev["ev_red_light"] == 0
+
+
+def test_collision_counted_once_per_contact_and_stop_missed():
+    m = BusMonitor("bus")
+    a = m.update(_st(0, 0, 5), _ev(0, collisions=[("bus", "car")]))
+    b = m.update(_st(0.2, 1, 5), _ev(0.2, collisions=[("bus", "car")]))
+    assert (a["ev_collision"], b["ev_collision"]) == (1, 0)
+    stop = dict(stop_id="S", stop_lane="e1_0", stop_start_m=50.0, stop_end_m=75.0)
+    assert m.update(_st(0.4, 60, 5, **stop), _ev(0.4))["ev_stop_missed"] == ""
+    assert m.update(_st(0.6, 76, 5, **stop), _ev(0.6))["ev_stop_missed"] == "S"
+    # served only with the whole bus inside
+    m = BusMonitor("bus")
+    ev = m.update(_st(0, 70, 0, stop_state=1, stop_reached=True, **stop), _ev(0))
+    assert ev["ev_stop_served"] == "S"
+
+
+def test_gap_margin_speeding_override():
+    m = BusMonitor("bus")
+    m.applied(5.0)
+    ev = m.update(_st(0, 0, 15, leader_id="car", leader_gap_m=10.0, leader_speed_mps=15), _ev(0, ("bus", "car")),
+                  safe_gap_m=19.0)
+    assert ev["gap_margin_m"] == pytest.approx(-9.0)
+    assert ev["speeding"] is True
+    assert ev["ev_sumo_override"] == 1
