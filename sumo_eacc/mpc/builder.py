@@ -75,6 +75,7 @@ def stop_chords(comfort_decel_mps2: float, v_cap_mps: float = 25.0) -> tuple[tup
     for i in range(len(knots) - 1):
         slope = (speeds[i + 1] - speeds[i]) / (knots[i + 1] - knots[i])
         chords.append((float(knots[i]), float(speeds[i]), float(slope)))
+    chords.append((float(d_max), float(v_cap_mps), 0.0))  # beyond the last knot: the cap itself
     return tuple(chords)
 
 

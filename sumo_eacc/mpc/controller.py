@@ -244,7 +244,7 @@ class MPCController:
         extra = {}
         if self.solver == "DAQP_BNB" and self.prev_plan is not None and self.switching:
             shifted = np.concatenate([self.prev_plan.engine_on[1:], self.prev_plan.engine_on[-1:]])
-            extra["warm_binaries"] = shifted
+            extra["binary_start"] = shifted
         result = None
         for _ in range(4):  # cut rounds (qp form); one round for the qcqp form
             prob.set(inst)

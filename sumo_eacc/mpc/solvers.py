@@ -68,10 +68,10 @@ def custom_solver(name: str):
     """A solver instance for project-defined solvers (CVXPY accepts Solver instances)."""
     if name == "DAQP_BNB":
         try:
-            from .miqp import DaqpBnB  # the exact MIQP branch & bound (issue 6)
+            from .miqp import DAQP_BNB  # the exact MIQP branch & bound (issue 6)
         except ImportError:
             return None
-        return DaqpBnB()
+        return DAQP_BNB()
     return None
 
 
@@ -107,7 +107,7 @@ def solver_options(name: str, time_limit_ms: float | None) -> dict:
             opts["TimeLimit"] = max(time_limit_ms / 1000.0, 1e-3)
     elif name == "DAQP_BNB":
         if time_limit_ms is not None:
-            opts["time_limit_s"] = time_limit_ms / 1000.0
+            opts["time_limit"] = time_limit_ms / 1000.0
     elif name == "CLARABEL":
         if time_limit_ms is not None:
             opts["time_limit"] = max(time_limit_ms / 1000.0, 1e-3)

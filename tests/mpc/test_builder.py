@@ -1,0 +1,114 @@
+"""The one builder: DPP, no recompilation, both power forms exact, every solver agrees."""
+
+import time
+
+import cvxpy as cp
+import numpy as np
+import pytest
+
+from sumo_eacc.mpc import solvers
+from sumo_eacc.mpc.builder import MPCProblem, ProblemShape, stop_chords
+from sumo_eacc.mpc.controller import MPCController
+from sumo_eacc.mpc.settings import MPCSettings
+
+from instances import observation
+
+KINDS = ("follow", "red", "green-wave", "bus-stop", "free")
+
+
+@pytest.fixture(scope="module")
+def hmpc():
+    return MPCController(MPCSettings(formulation="hmpc", horizon=8, solver="SCIP"))
+
+
+@pytest.mark.parametrize("switching", [True, False])
+@pytest.mark.parametrize("form", ["qcqp", "qp"])
+def test_every_shape_is_dpp_and_dcp(hmpc, switching, form):
+    s = hmpc.settings
+    mp = MPCProblem(ProblemShape(8, switching, form), hmpc.const, s.weights, s.d_min_m, s.h_s_s, s.d_max_m,
+                    s.h_c_s, 1.5, 0.5)
+    assert mp.problem.is_dcp()
+    assert mp.problem.is_dpp()
+
+
+def test_no_recompilation_after_first_solve(hmpc):
+    """Second and later solves reuse CVXPY's cached parameter map (DPP): much faster setup."""
+    inst, *_ = hmpc.build_instance(observation("follow", seed=1))
+    prob = hmpc.fallback_problem  # continuous: timing is dominated by compilation, not B&B
+    prob.set(inst)
+    t0 = time.perf_counter(); solvers.solve(prob, "CLARABEL"); first = time.perf_counter() - t0
+    cache_key = id(prob.problem._cache.param_prog)
+    times = []
+    for seed in range(2, 6):
+        inst, *_ = hmpc.build_instance(observation("follow", seed=seed))
+        prob.set(inst)
+        t0 = time.perf_counter(); r = solvers.solve(prob, "CLARABEL"); times.append(time.perf_counter() - t0)
+        assert r.usable
+    assert id(prob.problem._cache.param_prog) == cache_key  # the compiled program was reused
+    assert np.median(times) < first
+
+
+def test_stop_chords_are_inner_approximation():
+    """All chords together (their minimum) never allow more than sqrt(2 b s): stoppable."""
+    b = 1.5
+    chords = stop_chords(b)
+    for s in np.linspace(0, 300, 601):
+        v_allowed = min(v_from + slope * (s - d_from) for d_from, v_from, slope in chords)
+        assert v_allowed <= np.sqrt(2 * b * s) + 1e-9
+        assert v_allowed >= 0.8 * np.sqrt(2 * b * s) - 0.5  # and not much more conservative
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_qcqp_and_qp_forms_agree(hmpc, kind):
+    """The MIQP (perspective + McCormick) is an exact reformulation of the paper's MIQCQP."""
+    inst, *_ = hmpc.build_instance(observation(kind, seed=3))
+    s = hmpc.settings
+    qp = MPCProblem(ProblemShape(8, True, "qp"), hmpc.const, s.weights, s.d_min_m, s.h_s_s, s.d_max_m, s.h_c_s,
+                    s.delta_ft_max_N / 1000, s.stop_tolerance_m)
+    hmpc._seed_cuts(inst, np.full(9, inst.v0_mps), {k: getattr(inst, k) for k in
+                                                   ("x00", "x10", "x01", "alpha", "beta", "gamma")}
+                    | {"ft_max_kN": inst.ft_max_kN, "p_max_kW": inst.p_max_kW})
+    hmpc.problem.set(inst)
+    ref = solvers.solve(hmpc.problem, "SCIP")
+    qp.set(inst)
+    alt = solvers.solve(qp, "SCIP")
+    assert ref.usable and alt.usable, (ref, alt)
+    assert alt.objective == pytest.approx(ref.objective, rel=1e-4, abs=1e-3)
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_every_installed_miqp_solver_reaches_the_same_objective(hmpc, kind):
+    s = hmpc.settings
+    inst, *_ = hmpc.build_instance(observation(kind, seed=5))
+    hmpc.problem.set(inst)
+    ref = solvers.solve(hmpc.problem, "SCIP")
+    assert ref.usable
+    qp = MPCProblem(ProblemShape(8, True, "qp"), hmpc.const, s.weights, s.d_min_m, s.h_s_s, s.d_max_m, s.h_c_s,
+                    s.delta_ft_max_N / 1000, s.stop_tolerance_m)
+    hmpc._seed_cuts(inst, np.full(9, inst.v0_mps), {k: getattr(inst, k) for k in
+                                                   ("x00", "x10", "x01", "alpha", "beta", "gamma")}
+                    | {"ft_max_kN": inst.ft_max_kN, "p_max_kW": inst.p_max_kW})
+    qp.set(inst)
+    for name in solvers.installed("miqp"):
+        r = solvers.solve(qp, name)
+        assert r.usable, (name, r)
+        assert r.objective == pytest.approx(ref.objective, rel=1e-4, abs=1e-3), name
+    for name in solvers.installed("miqcqp"):
+        r = solvers.solve(hmpc.problem, name)
+        assert r.usable, (name, r)
+        assert r.objective == pytest.approx(ref.objective, rel=1e-4, abs=1e-3), name
+
+
+def test_status_groups_cover_cvxpy_statuses():
+    for status in (cp.OPTIMAL, cp.OPTIMAL_INACCURATE, cp.USER_LIMIT, cp.INFEASIBLE, cp.UNBOUNDED, cp.SOLVER_ERROR):
+        assert solvers.group_of(status) in solvers.GROUPS
+    assert solvers.group_of(None) == solvers.ERROR
+
+
+def test_infeasible_instance_is_reported_not_raised(hmpc):
+    inst, *_ = hmpc.build_instance(observation("follow", seed=1))
+    inst.d0_m = 0.5   # already far inside the hard safe gap: infeasible
+    inst.vp_mps = np.zeros_like(inst.vp_mps)
+    hmpc.problem.set(inst)
+    r = solvers.solve(hmpc.problem, "SCIP")
+    assert not r.usable and r.group in (solvers.INFEASIBLE, solvers.ERROR)
