@@ -76,7 +76,8 @@ def normalize_trace(df: pd.DataFrame) -> pd.DataFrame:
     df = df.copy()
     for c in _STR_COLS:
         if c in df:
-            df[c] = df[c].fillna("").astype(str)
+            col = df[c].astype(object)
+            df[c] = col.where(col.notna(), "").astype(str)
     for c in _INT_COLS:
         if c in df:
             df[c] = pd.to_numeric(df[c], errors="coerce").fillna(0).astype("int64")
@@ -95,7 +96,7 @@ def normalize_trace(df: pd.DataFrame) -> pd.DataFrame:
 def read_trace(path: Path) -> pd.DataFrame:
     path = Path(path)
     if path.suffix == ".csv":
-        return normalize_trace(pd.read_csv(path, keep_default_na=True))
+        return normalize_trace(pd.read_csv(path, dtype={c: str for c in _STR_COLS}))
     return normalize_trace(pd.read_parquet(path))
 
 

@@ -1,0 +1,76 @@
+"""observe() against raw libsumo on the paper corridor (in a subprocess)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+CODE = r"""
+import json, math, time
+import libsumo as t
+import numpy as np
+from sumo_eacc.config import NETWORKS_DIR
+from sumo_eacc.cosim.observe import Observer, NetworkCache, ObserverConfig, make_spat
+cfg = str(NETWORKS_DIR / "paper_corridor" / "paper_corridor.sumocfg")
+t.start(["sumo", "-c", cfg, "--no-warnings", "true", "--step-length", "0.2"])
+while "bus" not in t.vehicle.getIDList():
+    t.simulationStep()
+cache = NetworkCache(t)
+ob = Observer(t, "bus", cache, ObserverConfig(sensor_range_m=100.0), spat=make_spat(t))
+out = {"leader": [], "stop": [], "grade_nonzero": False, "limit_min": 99.0, "tls": []}
+spent, n = 0.0, 0
+while t.simulation.getTime() < 500:
+    t.simulationStep()
+    if "bus" not in t.vehicle.getIDList():
+        break
+    now = t.simulation.getTime()
+    t0 = time.perf_counter()
+    obs, st = ob.observe(now)
+    spent += time.perf_counter() - t0
+    n += 1
+    raw = t.vehicle.getLeader("bus", 100.0)
+    if obs.leader is not None:
+        out["leader"].append([obs.leader.gap_m, raw[1] + t.vehicle.getMinGap("bus"), obs.leader.speed_mps,
+                              t.vehicle.getSpeed(raw[0])])
+    stops = t.vehicle.getStops("bus", 1)
+    if obs.bus_stop is not None and not st.stop_reached:
+        s = stops[0]
+        d_end = t.vehicle.getDrivingDistance("bus", s.lane.rsplit("_", 1)[0], s.endPos)
+        out["stop"].append([obs.bus_stop.stop_id, s.stoppingPlaceID, obs.bus_stop.distance_to_end_m, d_end,
+                            obs.bus_stop.distance_to_end_m - obs.bus_stop.distance_to_start_m])
+    if np.any(np.abs(obs.profile_grade_rad) > 0.005):
+        out["grade_nonzero"] = True
+    out["limit_min"] = min(out["limit_min"], float(obs.profile_speed_limit_mps.min()))
+    nt = t.vehicle.getNextTLS("bus")
+    if obs.lights and nt:
+        out["tls"].append([obs.lights[0].tls_id, nt[0][0], obs.lights[0].distance_m, nt[0][2]])
+    assert obs.profile_distance_m[0] == 0 and np.all(np.diff(obs.profile_distance_m) > 0)
+out["us_per_observe"] = spent / n * 1e6
+t.close()
+print(json.dumps(out))
+"""
+
+
+@pytest.mark.sumo
+def test_observe_matches_libsumo():
+    r = subprocess.run([sys.executable, "-c", CODE], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr[-2000:]
+    out = json.loads(r.stdout.strip().splitlines()[-1])
+    assert out["leader"], "the bus should see the lead within 100 m"
+    for gap, raw_gap, v, raw_v in out["leader"]:
+        assert gap == pytest.approx(raw_gap, abs=1e-9) and gap <= 100.0 + 1e-9
+        assert v == pytest.approx(raw_v)
+    assert out["stop"]
+    for sid, raw_id, d_end, raw_d_end, window in out["stop"]:
+        assert sid == raw_id
+        assert d_end == pytest.approx(raw_d_end, abs=1e-6)
+        assert window == pytest.approx(25.0 - 12.0)   # 25 m stop, 12 m bus: front window 13 m
+    assert out["grade_nonzero"], "the corridor has grades up to 2 %"
+    assert out["limit_min"] == pytest.approx(30 / 3.6, abs=0.05), "30 km/h zone ahead of BS4"
+    for tid, raw_tid, d, raw_d in out["tls"]:
+        assert tid == raw_tid and d == pytest.approx(raw_d)
+    assert out["us_per_observe"] < 2000
+    print(f"observe: {out['us_per_observe']:.0f} us")
