@@ -112,3 +112,24 @@ def test_infeasible_instance_is_reported_not_raised(hmpc):
     hmpc.problem.set(inst)
     r = solvers.solve(hmpc.problem, "SCIP")
     assert not r.usable and r.group in (solvers.INFEASIBLE, solvers.ERROR)
+
+
+def test_fast_path_on_a_recorded_closed_loop_instance(hmpc):
+    """A closed-loop instance (following a lead at 10 m/s) on which every solver must agree."""
+    import json
+    from pathlib import Path
+
+    from sumo_eacc.mpc.builder import Instance
+
+    raw = json.loads((Path(__file__).parent / "closed_loop_instance_n8.json").read_text())
+    inst = Instance(**{k: (np.asarray(v) if isinstance(v, list) else v) for k, v in raw.items()})
+    s = hmpc.settings
+    qp = MPCProblem(ProblemShape(8, True, "qp"), hmpc.const, s.weights, s.d_min_m, s.h_s_s, s.d_max_m, s.h_c_s,
+                    s.delta_ft_max_N / 1000, s.stop_tolerance_m)
+    qp.set(inst)
+    ref = solvers.solve(qp, "SCIP")
+    assert ref.usable
+    for name in solvers.installed("miqp"):
+        r = solvers.solve(qp, name)
+        assert r.usable, (name, r)
+        assert r.objective == pytest.approx(ref.objective, rel=1e-6, abs=1e-4), name
