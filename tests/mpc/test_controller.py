@@ -1,0 +1,69 @@
+"""Closed-loop properties of HMPC-EACC and the baseline, without SUMO (point-mass loop)."""
+
+import numpy as np
+import pytest
+
+from sumo_eacc.bus.fuel import evaluate_trace
+from sumo_eacc.bus.model import load_bus_model
+from sumo_eacc.mpc.controller import make_controller
+from sumo_eacc.mpc.observation import Observation
+
+from closed_loop import FixedLight, run_closed_loop
+
+
+def fuel_g(t, v, engine_on=None):
+    return evaluate_trace(load_bus_model(), np.asarray(t), np.asarray(v), engine_on=engine_on).fuel_g
+
+
+@pytest.fixture(scope="module")
+def follow_run():
+    c = make_controller("hmpc", horizon=8)
+    return run_closed_loop(c, 120.0, lead_speed=lambda t: 10.0, bus_v0=10.0, lead_start_m=30).arrays()
+
+
+def test_following_constant_lead_glides_and_stays_safe(follow_run):
+    A = follow_run
+    assert 0.05 < (~A["engine_on"].astype(bool)).mean() < 0.95  # pulse and glide: engine off part of the time
+    safe_gap = 4.0 + 1.0 * A["v"]
+    assert np.all(A["gap"] >= safe_gap - 0.05)
+    assert np.all(A["fallback"] <= 1)
+
+
+def test_following_burns_less_than_the_lead(follow_run):
+    A = follow_run
+    host = fuel_g(A["t"], A["v"], A["engine_on"].astype(bool))
+    lead = fuel_g(A["t"], A["lead_v"])
+    assert host < lead
+
+
+def test_stops_at_red_light_close_to_the_line():
+    light = FixedLight("TS1", 120.0, cycle_s=200.0, green_s=0.0, amber_s=0.0, offset_s=0.0)  # red throughout
+    c = make_controller("hmpc", horizon=8)
+    A = run_closed_loop(c, 40.0, bus_v0=10.0, lights=[light]).arrays()
+    assert A["x"].max() <= 120.0 + 1e-6          # never past the stop line on red
+    assert A["v"][-1] < 0.05                     # standing
+    assert 120.0 - A["x"][-1] <= 1.0             # within 1 m of the line
+
+
+def test_serves_bus_stop_inside_and_waits_the_dwell():
+    c = make_controller("hmpc", horizon=8)
+    A = run_closed_loop(c, 45.0, bus_v0=8.0, bus_stops=[("BS2", (80.0, 105.0))], dwell_s=10.0).arrays()
+    assert "BS2" in list(A["dwell_served"])
+    standing = A["v"] < 0.05
+    assert standing.sum() * 0.2 >= 10.0 - 1e-6
+    x_stand = A["x"][standing & (A["t"] > 2)]
+    assert np.all((x_stand >= 80.0) & (x_stand <= 105.0))
+
+
+def test_baseline_never_turns_the_engine_off():
+    c = make_controller("baseline", horizon=8)
+    A = run_closed_loop(c, 30.0, lead_speed=lambda t: 8.0 + 2.0 * np.sin(t / 5.0), bus_v0=9.0, lead_start_m=30).arrays()
+    assert A["engine_on"].all()
+    assert np.all(A["gap"] >= 4.0 + A["v"] - 0.05)
+
+
+def test_dwell_holds_the_bus():
+    c = make_controller("hmpc", horizon=8)
+    obs = Observation(0.0, 0.0, 0.0, np.array([0.0, 100.0]), np.zeros(2), np.full(2, 13.9), dwell_remaining_s=5.0)
+    cmd = c.step(obs)
+    assert cmd.speed_mps == 0.0 and cmd.mode == "dwell"
