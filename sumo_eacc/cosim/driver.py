@@ -159,6 +159,7 @@ class Supervisor:
         self.leader_decel = leader_decel   # callable(leader_id) -> m/s²
         self._approach = None
         self._must_stop = False
+        self._last_d = None
 
     def clamp(self, st, v_cmd: float, dt: float) -> tuple[float, str]:
         reason = ""
@@ -175,7 +176,10 @@ class Supervisor:
             if v_new > cap + 1e-6:
                 v_new, reason = max(cap, lo), "gap"
         if st.next_tls:
-            key = (st.next_tls, st.next_tls_link)
+            key = st.next_tls   # not the link: a lane change may change it for the same line
+            if self._last_d is not None and st.next_tls_distance_m > self._last_d + 1.0:
+                self._approach, self._must_stop = None, False   # a further line of the same light
+            self._last_d = st.next_tls_distance_m
             if signal_class(st.next_tls_state) == "G":
                 self._approach, self._must_stop = None, False
             else:

@@ -100,16 +100,20 @@ class BusMonitor:
         if self._last_applied is not None and abs(st.speed_mps - self._last_applied) > 0.05:
             ev["ev_sumo_override"] = 1
         # red light: track the non-green interval of the next light, detect crossing
+        # (a lane change may change the link index of the same stop line: the approach is keyed
+        # by the light id, and a crossing needs the stop line within reach of this step)
         if prev is not None and prev.next_tls:
-            crossed = (st.next_tls != prev.next_tls or st.next_tls_link != prev.next_tls_link
-                       or not (st.next_tls_distance_m <= prev.next_tls_distance_m + 1.0))
-            if crossed and prev.next_tls_distance_m <= max(prev.speed_mps, st.speed_mps) * 2.0 + 5.0:
+            moved = max(prev.speed_mps, st.speed_mps) * max(st.time_s - prev.time_s, 0.0)
+            crossed = ((st.next_tls != prev.next_tls
+                        or not (st.next_tls_distance_m <= prev.next_tls_distance_m + 1.0))
+                       and prev.next_tls_distance_m <= moved + 1.0)
+            if crossed:
                 cls = signal_class(prev.next_tls_state) if prev.next_tls_state else "G"
-                if cls != "G" and self._could_stop and self._approach == (prev.next_tls, prev.next_tls_link):
+                if cls != "G" and self._could_stop and self._approach == prev.next_tls:
                     ev["ev_red_light"] = 1
                 self._approach, self._could_stop = None, False
         if st.next_tls:
-            key = (st.next_tls, st.next_tls_link)
+            key = st.next_tls
             cls = signal_class(st.next_tls_state)
             if cls == "G":
                 self._approach, self._could_stop = None, False
