@@ -24,7 +24,7 @@ supervisor** in this module, applied to every command before setSpeed:
    can still stop behind a leader that brakes at its own emergency deceleration (b = 0.9 b_e);
 3. red/amber: once a light ahead is non-green and, at some moment of that non-green interval,
    ``spat.could_stop(d, v, COMFORT_DECEL_MPS2)`` held (the amber rule the red-light monitor
-   uses), v' is capped so the bus can still stop 0.5 m before the line with b; a bus caught in
+   uses), v' is capped so the bus can still stop 0.1 m before the line with b; a bus caught in
    the dilemma zone is never forced to brake.
 
 A clamp counts ``ev_emergency_brake`` (the start of each supervised episode) and the reason is in
@@ -76,7 +76,7 @@ log = logging.getLogger(__name__)
 HBEFA4_BUS = "HBEFA4/UBus_Std_gt15-18t_Euro-VI_A-C"
 SAFE_STOP_DECEL_MPS2 = 2.0
 GAP_MARGIN_M = 1.0
-LINE_MARGIN_M = 0.5
+LINE_MARGIN_M = 0.1   # protects the line itself; the MPC aims 0.3 m before it
 DEFAULT_D_MIN_M = 4.0   # MPCSettings defaults (paper eq. 6) when a controller has no settings
 DEFAULT_H_S_S = 1.0
 
