@@ -96,6 +96,7 @@ def _save(fig, path: Path) -> PlotResult:
     os.close(fd)
     try:
         fig.savefig(tmp, dpi=110)
+        os.chmod(tmp, 0o644)
         os.replace(tmp, path)
     finally:
         plt.close(fig)

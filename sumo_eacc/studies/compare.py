@@ -1,0 +1,464 @@
+"""Several controllers on one scenario: each run in its own ``sumo-eacc run`` process, a table
+per controller (Markdown + CSV) and the plots (space-time with lights, speed, fuel rate).
+
+Run execution (shared with ``studies.paper``)
+---------------------------------------------
+``RunSpec`` is one ``sumo-eacc run`` invocation; ``execute_runs(specs, runs_dir, workers)`` runs
+the missing ones in subprocesses (``python -m sumo_eacc run ... --out runs_dir/<name>``), at most
+``workers`` at a time, and reuses finished ones. A run is finished iff its ``summary.json``
+exists (the driver writes it last, atomically); ``spec.json`` beside it records the spec it was
+made with: a finished run whose spec differs from the requested one is run again. Each run's
+stdout/stderr go to ``runs_dir/<name>/run.log``. libsumo allows one simulation per process,
+hence one process per run.
+
+Table columns (per controller, fleet totals of its buses)
+---------------------------------------------------------
+fuel (engine model) g, fuel HBEFA4 g, L/100 km, distance, trip time, stops at red, engine-off
+time, RMS jerk (from the trace: d(accel)/dt of each bus, RMS over all its steps), collisions,
+red-light violations, bus stops missed, emergency brakes, fallbacks, solve ms (median/p95/max),
+savings % = (ref − x)/ref·100 of the engine-model fuel against ``--reference``.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Callable
+
+from ..errors import InputError
+
+CONTROLLERS = ("hmpc", "baseline", "sumo", "glosa")
+PEERS = ("sumo", "glosa")
+
+
+# ------------------------------------------------------------------------------------- runs
+@dataclass(frozen=True)
+class RunSpec:
+    """One ``sumo-eacc run`` invocation."""
+
+    name: str
+    scenario: str
+    controller: str
+    horizon: int | None = None
+    prediction: str | None = None
+    solver: str | None = None
+    until_s: float | None = None
+    seed: int = 42
+    purpose: str = ""
+
+    def argv(self, out_dir: Path) -> list[str]:
+        a = [sys.executable, "-m", "sumo_eacc", "run", self.scenario, "--controller", self.controller,
+             "--out", str(out_dir), "--seed", str(self.seed)]
+        if self.controller not in PEERS:
+            if self.horizon is not None:
+                a += ["--horizon", str(self.horizon)]
+            if self.prediction is not None:
+                a += ["--prediction", self.prediction]
+            if self.solver is not None:
+                a += ["--solver", self.solver]
+        if self.until_s is not None:
+            a += ["--until", f"{self.until_s:g}"]
+        return a
+
+    def key(self) -> dict:
+        d = asdict(self)
+        d.pop("purpose")
+        return d
+
+
+@dataclass
+class RunOutcome:
+    spec: RunSpec
+    out_dir: Path
+    status: str                 # "reused" | "done" | "failed"
+    wall_s: float | None = None
+    error: str | None = None
+    summary: dict | None = None
+
+
+def _atomic_write(path: Path, text: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=str(path.parent))
+    try:
+        with os.fdopen(fd, "w") as fh:
+            fh.write(text)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def is_finished(run_dir: Path, spec: RunSpec | None = None) -> bool:
+    if not (run_dir / "summary.json").is_file():
+        return False
+    if spec is None:
+        return True
+    try:
+        old = json.loads((run_dir / "spec.json").read_text())
+    except (OSError, ValueError):
+        return True   # summary without spec.json: made by hand / older layout; trust it
+    return old.get("key") == spec.key()
+
+
+def read_summary(run_dir: Path) -> dict:
+    try:
+        return json.loads((Path(run_dir) / "summary.json").read_text())
+    except (OSError, ValueError) as exc:
+        raise InputError(f"{run_dir}/summary.json unreadable: {exc}") from None
+
+
+def subprocess_runner(spec: RunSpec, run_dir: Path, procs: dict | None = None) -> tuple[int, str]:
+    """Run one spec in its own process; returns (exit code, last error line)."""
+    run_dir.mkdir(parents=True, exist_ok=True)
+    env = dict(os.environ)
+    env.setdefault("PYTHONUNBUFFERED", "1")
+    env.setdefault("OMP_NUM_THREADS", "1")
+    with open(run_dir / "run.log", "w") as log:
+        log.write("$ " + " ".join(spec.argv(run_dir)) + "\n")
+        log.flush()
+        p = subprocess.Popen(spec.argv(run_dir), stdout=log, stderr=subprocess.STDOUT, env=env,
+                             start_new_session=True)
+        if procs is not None:
+            procs[spec.name] = p
+        try:
+            rc = p.wait()
+        finally:
+            if procs is not None:
+                procs.pop(spec.name, None)
+    err = ""
+    if rc != 0:
+        try:
+            lines = [ln for ln in (run_dir / "run.log").read_text().splitlines() if ln.strip()]
+            errs = [ln for ln in lines if "error" in ln.lower()]
+            err = (errs or lines or [""])[-1].strip()
+        except OSError:
+            err = ""
+    return rc, err
+
+
+Runner = Callable[[RunSpec, Path], tuple[int, str]]
+
+
+def execute_runs(specs: list[RunSpec], runs_dir: Path, workers: int = 2, runner: Runner | None = None,
+                 log: Callable[[str], None] | None = None, heartbeat_s: float = 60.0) -> dict[str, RunOutcome]:
+    """Run what is missing (at most ``workers`` processes at a time); reuse finished runs.
+
+    An input error of a run (exit code 2, e.g. a solver that cannot solve the problem) stops
+    everything and is raised as InputError; other failures are recorded and the rest continues.
+    """
+    log = log or (lambda s: print(s, file=sys.stderr, flush=True))
+    runs_dir = Path(runs_dir)
+    names = [s.name for s in specs]
+    if len(set(names)) != len(names):
+        raise InputError("duplicate run names")
+    outcomes: dict[str, RunOutcome] = {}
+    todo = []
+    for s in specs:
+        d = runs_dir / s.name
+        if is_finished(d, s):
+            outcomes[s.name] = RunOutcome(s, d, "reused", summary=read_summary(d))
+        else:
+            if (d / "summary.json").exists():
+                log(f"  {s.name}: finished run made with other settings; running it again")
+                (d / "summary.json").unlink()
+            todo.append(s)
+    if outcomes:
+        log(f"reusing {len(outcomes)} finished run(s): {', '.join(outcomes)}")
+    if not todo:
+        return {s.name: outcomes[s.name] for s in specs}
+    log(f"running {len(todo)} run(s), {workers} at a time (logs in {runs_dir}/<name>/run.log)")
+    procs: dict = {}
+    lock = threading.Lock()
+    started: dict[str, float] = {}
+    stop = threading.Event()
+    fatal: list[str] = []
+    done_count = [0]
+    t_start = time.monotonic()
+
+    def work(spec: RunSpec) -> None:
+        d = runs_dir / spec.name
+        if stop.is_set():
+            return
+        with lock:
+            started[spec.name] = time.monotonic()
+        log(f"  start {spec.name}: {spec.purpose or spec.scenario}")
+        t0 = time.monotonic()
+        try:
+            if runner is None:
+                rc, err = subprocess_runner(spec, d, procs)
+            else:
+                rc, err = runner(spec, d)
+        except Exception as exc:  # noqa: BLE001 - one failed run must not lose the others
+            rc, err = 1, repr(exc)
+        wall = time.monotonic() - t0
+        with lock:
+            started.pop(spec.name, None)
+            done_count[0] += 1
+            n = done_count[0]
+        if rc == 0 and (d / "summary.json").is_file():
+            _atomic_write(d / "spec.json", json.dumps({"key": spec.key(), "purpose": spec.purpose,
+                                                       "wall_s": round(wall, 2)}, indent=2) + "\n")
+            outcomes[spec.name] = RunOutcome(spec, d, "done", wall, summary=read_summary(d))
+            s = outcomes[spec.name].summary
+            log(f"  [{n}/{len(todo)}] done {spec.name} in {wall:.0f} s: fuel {s.get('fuel_g')} g, "
+                f"trip {s.get('trip_time_s')} s, solve median {(s.get('solve_ms') or {}).get('median')} ms")
+        else:
+            msg = err or f"exit code {rc}"
+            outcomes[spec.name] = RunOutcome(spec, d, "failed", wall, error=msg)
+            log(f"  [{n}/{len(todo)}] FAILED {spec.name} after {wall:.0f} s: {msg}")
+            if rc == 2:
+                fatal.append(f"run {spec.name}: {msg}")
+                stop.set()
+
+    def beat() -> None:
+        while not stop.wait(heartbeat_s):
+            with lock:
+                active = {k: time.monotonic() - v for k, v in started.items()}
+            if active:
+                log(f"  ... {time.monotonic() - t_start:.0f} s elapsed, {done_count[0]}/{len(todo)} done; running: "
+                    + ", ".join(f"{k} ({v:.0f} s)" for k, v in active.items()))
+
+    from concurrent.futures import ThreadPoolExecutor
+
+    hb = threading.Thread(target=beat, daemon=True)
+    hb.start()
+    try:
+        with ThreadPoolExecutor(max_workers=max(1, workers)) as pool:
+            futs = [pool.submit(work, s) for s in todo]
+            try:
+                for f in futs:
+                    while not f.done():
+                        time.sleep(0.2)
+            except KeyboardInterrupt:
+                stop.set()
+                for f in futs:
+                    f.cancel()
+                for p in list(procs.values()):
+                    try:
+                        os.killpg(p.pid, 2)   # SIGINT to the run's own process group only
+                    except OSError:
+                        pass
+                raise
+    finally:
+        stop.set()
+    if fatal:
+        raise InputError(fatal[0])
+    return {s.name: outcomes[s.name] for s in specs if s.name in outcomes}
+
+
+# ------------------------------------------------------------------------------------ compare
+def parse_controllers(text: str) -> list[str]:
+    items = [c.strip().lower() for c in str(text).split(",") if c.strip()]
+    if not items:
+        raise InputError("--controllers needs at least one controller")
+    for c in items:
+        if c not in CONTROLLERS:
+            raise InputError(f"unknown controller {c!r}; choose from {', '.join(CONTROLLERS)}")
+    if len(set(items)) != len(items):
+        raise InputError("--controllers lists a controller twice")
+    return items
+
+
+def _num(x, nd=1):
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "n/a"
+    if isinstance(x, float):
+        return f"{x:.{nd}f}"
+    return str(x)
+
+
+def savings_pct(ref: float | None, x: float | None) -> float | None:
+    if ref is None or x is None or not ref:
+        return None
+    return (ref - x) / ref * 100.0
+
+
+def controller_row(name: str, summary: dict, trace=None) -> dict:
+    """One table row from a run's summary (and its trace for the RMS jerk)."""
+    from .plots import rms_jerk
+
+    jerk = None
+    if trace is not None and len(trace):
+        buses = trace[trace["role"] == "bus"]
+        vals = []
+        for _, df in buses.groupby("vehicle_id", sort=False):
+            j = rms_jerk(df.sort_values("time_s"))
+            if j is not None:
+                vals.append((j, len(df)))
+        if vals:
+            jerk = math.sqrt(sum(j * j * n for j, n in vals) / sum(n for _, n in vals))
+    sm = summary.get("solve_ms") or {}
+    return {
+        "controller": name,
+        "fuel_g": summary.get("fuel_g"),
+        "fuel_hbefa_g": summary.get("fuel_hbefa_g"),
+        "fuel_l_per_100km": summary.get("fuel_l_per_100km"),
+        "distance_km": summary.get("distance_km"),
+        "trip_time_s": summary.get("trip_time_s"),
+        "stops_at_red": summary.get("stops_at_red"),
+        "engine_off_time_s": summary.get("engine_off_time_s"),
+        "rms_jerk_mps3": jerk,
+        "collisions": summary.get("collisions"),
+        "red_light_violations": summary.get("red_light_violations"),
+        "bus_stops_missed": summary.get("bus_stops_missed"),
+        "emergency_brakes": summary.get("emergency_brakes"),
+        "fallbacks": (summary.get("fallbacks") or {}).get("total"),
+        "solve_ms_median": sm.get("median"),
+        "solve_ms_p95": sm.get("p95"),
+        "solve_ms_max": sm.get("max"),
+        "n_buses": summary.get("n_buses"),
+    }
+
+
+TABLE_COLUMNS = [
+    ("controller", "controller", None),
+    ("fuel_g", "fuel [g]", 1),
+    ("fuel_hbefa_g", "fuel HBEFA4 [g]", 1),
+    ("fuel_l_per_100km", "L/100 km", 1),
+    ("savings_pct", "savings [%]", 2),
+    ("savings_hbefa_pct", "savings HBEFA4 [%]", 2),
+    ("distance_km", "distance [km]", 3),
+    ("trip_time_s", "trip time [s]", 1),
+    ("stops_at_red", "stops at red", None),
+    ("engine_off_time_s", "engine off [s]", 1),
+    ("rms_jerk_mps3", "RMS jerk [m/s³]", 3),
+    ("collisions", "collisions", None),
+    ("red_light_violations", "red-light viol.", None),
+    ("bus_stops_missed", "stops missed", None),
+    ("emergency_brakes", "emerg. brakes", None),
+    ("fallbacks", "fallbacks", None),
+    ("solve_ms_median", "solve median [ms]", 1),
+    ("solve_ms_p95", "solve p95 [ms]", 1),
+    ("solve_ms_max", "solve max [ms]", 1),
+]
+
+
+def add_savings(rows: list[dict], reference: str) -> None:
+    ref = next((r for r in rows if r["controller"] == reference), None)
+    for r in rows:
+        r["savings_pct"] = savings_pct(ref["fuel_g"], r["fuel_g"]) if ref else None
+        r["savings_hbefa_pct"] = savings_pct(ref["fuel_hbefa_g"], r["fuel_hbefa_g"]) if ref else None
+
+
+def markdown_table(rows: list[dict], columns=TABLE_COLUMNS) -> str:
+    head = "| " + " | ".join(c[1] for c in columns) + " |"
+    sep = "|" + "|".join("---" if i == 0 else "---:" for i in range(len(columns))) + "|"
+    lines = [head, sep]
+    for r in rows:
+        lines.append("| " + " | ".join(str(r.get(k)) if nd is None and r.get(k) is not None else
+                                       ("n/a" if r.get(k) is None else _num(r.get(k), nd)) for k, _, nd in columns) + " |")
+    return "\n".join(lines)
+
+
+def csv_text(rows: list[dict], columns=TABLE_COLUMNS) -> str:
+    buf = io.StringIO()
+    w = csv.writer(buf)
+    w.writerow([c[0] for c in columns])
+    for r in rows:
+        w.writerow(["" if r.get(k) is None else r.get(k) for k, _, _ in columns])
+    return buf.getvalue()
+
+
+def compare_plots(traces: dict[str, object], scenario, out_dir: Path, title: str) -> tuple[list[Path], list[str]]:
+    """Space-time diagram with lights, speed, fuel rate for traces {label: trace DataFrame}."""
+    from . import plots
+
+    series: dict = {}
+    lead = None
+    for label, tr in traces.items():
+        buses = tr[tr["role"] == "bus"]
+        for vid in dict.fromkeys(buses["vehicle_id"]):
+            lab = label if buses["vehicle_id"].nunique() == 1 else f"{label} {vid}"
+            series[lab] = plots.vehicle_trace(tr, vehicle_id=vid)
+        if lead is None and (tr["role"] == "lead").any():
+            lead = plots.vehicle_trace(tr, "lead")
+    files, notes = [], []
+    if not series:
+        return files, ["no bus rows in any trace: no plots"]
+    first = next(iter(series.values()))
+    t1 = max(float(s["time_s"].max()) for s in series.values())
+    t0 = min(float(s["time_s"].min()) for s in series.values())
+    lights = plots.light_schedules(first, scenario.net_file, scenario.additional_files, t0, t1)
+    stops = plots.bus_stop_marks(first, scenario.additional_files)
+    st_series = dict(series)
+    if lead is not None:
+        st_series["lead"] = lead
+    zoom = [ls.tls_id for ls in lights[-2:]]
+    r = plots.plot_space_time(st_series, lights, stops, out_dir / "space_time.png", zoom=zoom,
+                              title=f"{title}: space-time diagram with signal phases and bus stops")
+    files.append(r.path)
+    notes += r.notes
+    files.append(plots.plot_speed(st_series, out_dir / "speed.png", title=f"{title}: speed").path)
+    files.append(plots.plot_fuel_rate(series, out_dir / "fuel_rate.png",
+                                      title=f"{title}: fuel rate (bus engine model)").path)
+    return files, notes
+
+
+def run_compare(scenario_arg: str, controllers: list[str], out_dir: Path, horizon: int | None = None,
+                reference: str | None = None, until_s: float | None = None, solver: str | None = None,
+                prediction: str | None = None, workers: int = 2, runner: Runner | None = None,
+                log=None) -> dict:
+    """Run (or reuse) every controller, write ``compare.md``, ``compare.csv``, ``compare.json``
+    and the plots into ``out_dir``; returns the compare.json content."""
+    from ..cosim.record import read_trace
+    from ..scenario import load_scenario
+
+    scenario = load_scenario(scenario_arg)
+    reference = reference or controllers[0]
+    if reference not in controllers:
+        raise InputError(f"--reference {reference!r} is not among --controllers {','.join(controllers)}")
+    out_dir = Path(out_dir)
+    specs = []
+    for c in controllers:
+        mpc = c not in PEERS
+        specs.append(RunSpec(name=c, scenario=str(scenario.source), controller=c, horizon=horizon if mpc else None,
+                             prediction=prediction if mpc else None, solver=solver if mpc else None,
+                             until_s=until_s, purpose=f"{scenario.name} / {c}"))
+    outcomes = execute_runs(specs, out_dir / "runs", workers=workers, runner=runner, log=log)
+    rows, traces, failed = [], {}, []
+    for s in specs:
+        o = outcomes.get(s.name)
+        if o is None or o.status == "failed":
+            failed.append({"controller": s.name, "error": o.error if o else "not run"})
+            continue
+        tr = None
+        for name in ("trace.parquet", "trace.csv"):
+            if (o.out_dir / name).is_file():
+                tr = read_trace(o.out_dir / name)
+                break
+        if tr is not None:
+            traces[s.name] = tr
+        rows.append(controller_row(s.name, o.summary, tr))
+    add_savings(rows, reference)
+    title = scenario.name
+    files, notes = compare_plots(traces, scenario, out_dir, title) if traces else ([], [])
+    md = [f"# {scenario.name}: {', '.join(controllers)}", "",
+          f"Scenario `{scenario.source}`; until {until_s if until_s is not None else scenario.until_s:g} s; "
+          f"horizon {horizon or 'default (8)'}; savings relative to **{reference}** "
+          "(engine-model fuel; HBEFA4 = SUMO's own fuel model on the same trace).", "",
+          markdown_table(rows), ""]
+    if failed:
+        md += ["Failed runs:", ""] + [f"- {f['controller']}: {f['error']}" for f in failed] + [""]
+    md += ["RMS jerk from the trace (d accel / dt per 0.2 s step). Fuel and distance are fleet totals of "
+           "the scenario's buses; trip time is the longest bus trip (truncated at --until).", ""]
+    md += [f"![{p.stem}]({p.name})" for p in files] + [""]
+    md += [f"- note: {n}" for n in notes]
+    _atomic_write(out_dir / "compare.md", "\n".join(md) + "\n")
+    _atomic_write(out_dir / "compare.csv", csv_text(rows))
+    result = {"scenario": scenario.name, "controllers": controllers, "reference": reference,
+              "horizon": horizon, "until_s": until_s, "rows": rows, "failed": failed,
+              "runs": {s.name: str(outcomes[s.name].out_dir) for s in specs if s.name in outcomes},
+              "figures": [p.name for p in files], "notes": notes}
+    _atomic_write(out_dir / "compare.json", json.dumps(result, indent=2, default=str) + "\n")
+    return result
