@@ -1,11 +1,196 @@
-"""`sumo-eacc bench` (not implemented yet)."""
+"""`sumo-eacc bench`: closed-loop solver benchmark on recorded paper-corridor steps.
+
+1. Record: the paper corridor runs in SUMO (in a child process: libsumo holds one simulation per
+   process) with the baseline MPC driving the bus, and every step's ``Observation`` is stored
+   (from ``--start`` s, K steps). The recording is cached next to the output.
+2. Replay: for each formulation (hmpc, baseline), horizon (8, 15, 25) and solver, a fresh
+   controller processes the same observation sequence; each step's instance is built once from
+   the fast path's own previous plan, then solved by every solver, so all see the same
+   instances. Timing covers parameter update, the CVXPY call and unpacking. The exact rows are
+   checked against the reference solver (SCIP, or Gurobi where usable): relative objective gap.
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing as mp
+import os
+import pickle
+import platform
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
 
 from ..errors import InputError
 
+HORIZONS = (8, 15, 25)
+
 
 def add_arguments(parser):
-    parser.add_argument("rest", nargs="*")
+    parser.add_argument("--steps", default="300", help="closed-loop steps K (>= 1; the issue asks for >= 300)")
+    parser.add_argument("--start", default="140", help="simulated time (s) at which recording starts")
+    parser.add_argument("--horizons", default="8,15,25", help="comma-separated horizons")
+    parser.add_argument("--formulations", default="hmpc,baseline")
+    parser.add_argument("--solvers", default=None, help="comma-separated; default: every installed solver")
+    parser.add_argument("--reference", default=None, help="reference solver for exactness (default SCIP)")
+    parser.add_argument("--time-limit-ms", default=None, help="per-solve time limit for the fast path")
+    parser.add_argument("--json", action="store_true", help="print the JSON result")
+    parser.add_argument("--out", default=None, help="write the JSON here (atomically)")
 
 
-def main(args):
-    raise InputError("'bench' is not implemented yet")
+def _record(start_s: float, steps: int, out: str) -> None:  # runs in a child process
+    from ..cosim.driver import RunOptions, run_simulation
+    from ..mpc.controller import MPCController
+    from ..mpc.settings import MPCSettings
+    from ..scenario import load_scenario
+
+    scenario = load_scenario("paper_corridor")
+    recorded = []
+
+    class Recorder(MPCController):
+        def step(self, obs):
+            if obs.time_s >= start_s and len(recorded) < steps:
+                recorded.append(obs)
+            return super().step(obs)
+
+    settings = MPCSettings(formulation="baseline", horizon=8)
+    until = start_s + steps * 0.2 + 5.0
+    run_simulation(scenario, lambda vid: Recorder(settings), RunOptions(until_s=until, prediction="pmpc"))
+    with open(out, "wb") as fh:
+        pickle.dump(recorded, fh)
+
+
+def record_observations(start_s: float, steps: int, cache: Path) -> list:
+    if cache.exists():
+        with open(cache, "rb") as fh:
+            obs = pickle.load(fh)
+        if len(obs) >= steps:
+            return obs[:steps]
+    ctx = mp.get_context("spawn")
+    tmp = cache.with_suffix(".tmp")
+    proc = ctx.Process(target=_record, args=(start_s, steps, str(tmp)))
+    proc.start()
+    proc.join()
+    if proc.exitcode != 0 or not tmp.exists():
+        raise InputError("recording the corridor steps failed (see the messages above)")
+    os.replace(tmp, cache)
+    with open(cache, "rb") as fh:
+        return pickle.load(fh)[:steps]
+
+
+def _machine() -> dict:
+    cpu = platform.processor() or ""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version(), "platform": platform.platform()}
+
+
+def replay(observations, formulation: str, horizon: int, solvers_: list[str], reference: str | None,
+           time_limit_ms: float | None) -> list[dict]:
+    """Time every solver on the same instances; exactness of each against ``reference``."""
+    from ..mpc import solvers as S
+    from ..mpc.controller import MPCController
+    from ..mpc.settings import MPCSettings
+
+    driver = MPCController(MPCSettings(formulation=formulation, horizon=horizon, solver="default"))
+    others = {}
+    for name in solvers_:
+        if name == driver.solver:
+            continue
+        try:
+            others[name] = MPCController(MPCSettings(formulation=formulation, horizon=horizon, solver=name))
+        except InputError:
+            continue
+    times = {driver.solver: []} | {n: [] for n in others}
+    optimal = {n: 0 for n in times}
+    gaps = []
+    for obs in observations:
+        inst, *_ = driver.build_instance(obs)
+        base = inst.copy()
+        t0 = time.perf_counter()
+        plan, res = driver.solve_instance(inst, time_limit_ms)
+        times[driver.solver].append((time.perf_counter() - t0) * 1000.0)
+        optimal[driver.solver] += res.group == S.OPTIMAL
+        if plan is not None:
+            driver.prev_plan, driver.plan_age = plan, 0
+            driver.n_applied = float(plan.engine_on[0])
+            driver.f_applied_kN = float(plan.traction_kN[0])
+        ref_obj = None
+        for name, ctrl in others.items():
+            other = base.copy()
+            if ctrl.problem.shape.power_form == "qp":
+                ctrl.prev_plan, ctrl.plan_age = driver.prev_plan, 0
+            t0 = time.perf_counter()
+            _, r = ctrl.solve_instance(other, None)
+            times[name].append((time.perf_counter() - t0) * 1000.0)
+            optimal[name] += r.group == S.OPTIMAL
+            if name == reference and r.usable:
+                ref_obj = r.objective
+        if ref_obj is not None and res.usable:
+            gaps.append(abs(res.objective - ref_obj) / max(abs(ref_obj), 1e-9))
+    rows = []
+    for name, ts in times.items():
+        arr = np.asarray(ts)
+        rows.append({"formulation": formulation, "horizon": horizon, "solver": name,
+                     "default_solver": name == driver.solver, "median_ms": float(np.median(arr)),
+                     "p95_ms": float(np.percentile(arr, 95)), "p99_ms": float(np.percentile(arr, 99)),
+                     "max_ms": float(arr.max()), "steps": int(arr.size),
+                     "optimal_fraction": optimal[name] / max(arr.size, 1),
+                     "max_rel_obj_gap_vs_reference": float(max(gaps)) if gaps and name == driver.solver else None})
+    return rows, gaps
+
+
+def main(args) -> int:
+    from ..mpc import solvers as S
+
+    try:
+        steps = int(args.steps)
+        start = float(args.start)
+        horizons = [int(h) for h in str(args.horizons).split(",") if h]
+        tl = float(args.time_limit_ms) if args.time_limit_ms else None
+    except ValueError:
+        raise InputError("--steps, --start, --horizons and --time-limit-ms must be numbers") from None
+    if steps < 1 or any(not 2 <= h <= 60 for h in horizons) or start < 0:
+        raise InputError("--steps must be >= 1, horizons in [2, 60], --start >= 0")
+    formulations = [f for f in str(args.formulations).split(",") if f]
+    for f in formulations:
+        if f not in ("hmpc", "baseline"):
+            raise InputError(f"unknown formulation {f!r}; choose hmpc, baseline")
+    reference = args.reference or ("GUROBI" if "GUROBI" in S.installed("miqcqp") else "SCIP")
+    cache = Path(tempfile.gettempdir()) / f"sumo_eacc_bench_obs_{int(start)}_{steps}.pkl"
+    observations = record_observations(start, steps, cache)
+    results, all_gaps = [], []
+    for f in formulations:
+        kind = "miqcqp" if f == "hmpc" else "convex"
+        names = args.solvers.split(",") if args.solvers else sorted(set(S.installed(kind) + (S.installed("miqp") if f == "hmpc" else [])))
+        if reference not in names:
+            names.append(reference)
+        for n in horizons:
+            rows, gaps = replay(observations, f, n, names, reference, tl)
+            results += rows
+            all_gaps += gaps
+            for r in rows:
+                print(f"{f:8s} N={n:2d} {r['solver']:9s} median {r['median_ms']:8.2f} ms  p95 {r['p95_ms']:8.2f}  "
+                      f"p99 {r['p99_ms']:8.2f}  max {r['max_ms']:8.2f}  optimal {r['optimal_fraction']:.2f}",
+                      flush=True)
+    doc = {"results": results,
+           "exactness": {"max_rel_obj_gap": float(max(all_gaps)) if all_gaps else None, "instances": len(all_gaps),
+                         "reference": reference},
+           "machine": _machine(), "steps": steps, "start_s": start,
+           "paper_ms": {"n8": 23, "n15": 71, "n25": 224, "machine": "MATLAB R2020a + Gurobi, i7-7500U"}}
+    if args.out:
+        out = Path(args.out)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        tmp = out.with_name(out.name + ".tmp")
+        tmp.write_text(json.dumps(doc, indent=2))
+        os.replace(tmp, out)
+    if args.json:
+        print(json.dumps(doc, indent=2))
+    return 0
