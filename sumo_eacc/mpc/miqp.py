@@ -492,6 +492,22 @@ class _QP:
         return flag, None, np.nan
 
 
+def _fixed_solve(red, bits, z_start=None):
+    """The QP with all bits fixed (cold DAQP solve, warm from ``z_start``); None if it fails."""
+    daqp = _daqp()
+    bu = red.bu.copy()
+    bl = red.bl.copy()
+    bu[red.bin_pos] = bits
+    bl[red.bin_pos] = bits
+    kw = dict(eps_prox=0.0)
+    if z_start is not None:
+        zs = np.array(z_start, float)
+        zs[red.bin_pos] = bits
+        kw["primal_start"] = zs
+    z, fv, flag, _ = daqp.solve(red.H, red.f, red.A, bu, bl, np.zeros(bu.size, dtype=np.int32), **kw)
+    return np.array(z) if flag in (1, 2) else None
+
+
 def _gap(ub, lb):
     if not np.isfinite(ub):
         return np.inf
@@ -520,7 +536,14 @@ def solve_miqp(qp: QPData, binary_start=None, time_limit=None, rel_gap=1e-6, abs
             return MIQPResult(status, None, np.nan, bound, np.inf, nodes, solves,
                               time.perf_counter() - t_start, t_setup, src, method)
         z = z.copy()
-        z[red.bin_pos] = np.round(z[red.bin_pos])
+        bits = np.round(z[red.bin_pos])
+        if np.any(np.abs(z[red.bin_pos] - bits) > 1e-12):
+            # polish: the continuous part for exactly integral bits (consistent plan)
+            zp = _fixed_solve(red, bits, z)
+            if zp is not None:
+                z = zp
+                solves += 1
+        z[red.bin_pos] = bits
         x = red.to_x(z)
         obj = qp.objective(x)
         # bound is in regularized units; the difference to the true objective is O(delta)
@@ -667,12 +690,25 @@ class DAQP_BNB(QpSolver):
     STATUS = {"optimal": s.OPTIMAL, "user_limit": s.USER_LIMIT, "infeasible": s.INFEASIBLE,
               "infeasible_inaccurate": s.INFEASIBLE_INACCURATE, "solver_error": s.SOLVER_ERROR}
 
+    _blas_done = False
+
     def __init__(self, blas_threads=1, **defaults):
-        """``blas_threads``: OpenBLAS threads to set for the process (None = leave alone)."""
+        """``blas_threads``: OpenBLAS threads to set for the process once (None = leave alone).
+
+        Instances with the same defaults compare equal, so CVXPY's compiled-chain cache
+        (keyed by the solver) survives ``solve(solver=DAQP_BNB())`` with a new instance.
+        """
         self.defaults = defaults
         self._reducers = {}
-        if blas_threads:
+        if blas_threads and not DAQP_BNB._blas_done:
             limit_blas_threads(blas_threads)
+            DAQP_BNB._blas_done = True
+
+    def __eq__(self, other):
+        return isinstance(other, DAQP_BNB) and other.defaults == self.defaults
+
+    def __hash__(self):
+        return hash(("DAQP_BNB", tuple(sorted((k, repr(v)) for k, v in self.defaults.items()))))
 
     def name(self):
         return "DAQP_BNB"

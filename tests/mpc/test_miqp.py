@@ -1,0 +1,197 @@
+"""DAQP_BNB (issue #6): exact MIQP branch & bound through CVXPY, checked against SCIP.
+
+Never trust a status: every returned plan is checked against the constraints here.
+"""
+
+import sys
+import time
+import warnings
+from pathlib import Path
+
+import cvxpy as cp
+import numpy as np
+import pytest
+
+from sumo_eacc.mpc import solvers
+from sumo_eacc.mpc.compiled import CompiledProblem
+from sumo_eacc.mpc.controller import MPCController
+from sumo_eacc.mpc.miqp import DAQP_BNB, QPData, Reducer, solve_miqp
+from sumo_eacc.mpc.settings import MPCSettings
+
+from instances import observation
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
+from bench_miqp import EaccFamily, Scenario, closed_loop_instances  # noqa: E402
+
+SCIP_OPTS = {"scip_params": {"limits/gap": 1e-9, "display/verblevel": 0}}
+KINDS = ("follow", "red", "green-wave", "bus-stop", "free")
+
+
+def scip_value(problem):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        problem.solve(solver=cp.SCIP, **SCIP_OPTS)
+    assert problem.status == cp.OPTIMAL
+    return problem.value
+
+
+def rel(a, b):
+    return abs(a - b) / max(1.0, abs(b))
+
+
+@pytest.fixture(scope="module")
+def family():
+    """Synthetic structure-alike family (N=6) with closed-loop parameter sets."""
+    fam = EaccFamily(6)
+    sets = []
+    for seed in range(3):
+        gen = closed_loop_instances(fam, Scenario(seed), None, 12)
+        kw, warm = next(gen)
+        try:
+            while True:
+                sets.append((kw, warm))
+                fam.problem.solve(solver=DAQP_BNB())
+                kw, warm = gen.send(fam.values() if fam.problem.status == cp.OPTIMAL else None)
+        except StopIteration:
+            pass
+    return fam, sets[::3]
+
+
+@pytest.fixture(scope="module")
+def hmpc8():
+    return MPCController(MPCSettings(formulation="hmpc", horizon=8, solver="DAQP_BNB"))
+
+
+@pytest.mark.parametrize("bnb", ["python", "native"])
+def test_equals_scip_on_synthetic_closed_loop_instances(family, bnb):
+    fam, sets = family
+    for kw, warm in sets:
+        fam.set(**kw)
+        ref = scip_value(fam.problem)
+        fam.problem.solve(solver=DAQP_BNB(), bnb=bnb)
+        assert fam.problem.status == cp.OPTIMAL
+        x = fam.values()
+        assert fam.violation(x) < 1e-5
+        assert rel(fam.true_cost(x), fam.problem.value) < 1e-9  # reported value = plan's cost
+        assert rel(fam.problem.value, ref) < 1e-6, (kw, fam.problem.value, ref)
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_equals_scip_on_builder_instances(hmpc8, kind):
+    """The builder's exact MIQP (power_form='qp'): same optimum as SCIP, feasible plan."""
+    prob = hmpc8.problem
+    for seed in range(2):
+        inst, *_ = hmpc8.build_instance(observation(kind, seed=seed))
+        prob.set(inst)
+        ref = scip_value(prob.problem)
+        for bnb in ("python", "native"):
+            prob.problem.solve(solver=DAQP_BNB(), bnb=bnb)
+            assert prob.problem.status == cp.OPTIMAL
+            assert prob.max_violation() < 1e-5
+            assert rel(prob.problem.value, ref) < 1e-6, (kind, seed, bnb, prob.problem.value, ref)
+            st = prob.problem.solver_stats.extra_stats
+            assert st["nodes"] >= 1 and st["gap"] <= 1e-6
+
+
+def test_warm_start_does_not_change_the_optimum(hmpc8):
+    prob = hmpc8.problem
+    inst, *_ = hmpc8.build_instance(observation("follow", seed=1))
+    prob.set(inst)
+    prob.problem.solve(solver=DAQP_BNB())
+    best = prob.problem.value
+    n_opt = np.round(prob.n.value)
+    rng = np.random.default_rng(0)
+    starts = [n_opt, np.r_[n_opt[1:], n_opt[-1]], np.zeros(8), np.ones(8)] + \
+        [rng.integers(0, 2, 8) for _ in range(3)]
+    for start in starts:
+        for bnb in ("python", "native"):
+            prob.problem.solve(solver=DAQP_BNB(), binary_start=start, bnb=bnb)
+            assert prob.problem.status == cp.OPTIMAL
+            assert rel(prob.problem.value, best) < 1e-6
+    # the warm start is used as first incumbent when it is feasible
+    prob.problem.solve(solver=DAQP_BNB(), binary_start=n_opt)
+    assert prob.problem.solver_stats.extra_stats["incumbent_source"] == "warm_start"
+
+
+def test_infeasible_instance_is_reported_not_raised(hmpc8):
+    prob = hmpc8.problem
+    inst, *_ = hmpc8.build_instance(observation("follow", seed=1))
+    inst.d0_m = 0.5  # far inside the hard safe gap, lead standing: infeasible
+    inst.vp_mps = np.zeros_like(inst.vp_mps)
+    prob.set(inst)
+    for bnb in ("python", "native"):
+        prob.problem.solve(solver=DAQP_BNB(), bnb=bnb)
+        assert prob.problem.status in (cp.INFEASIBLE, cp.INFEASIBLE_INACCURATE)
+    r = solvers.solve(prob, "DAQP_BNB")
+    assert not r.usable and r.group == solvers.INFEASIBLE
+
+
+def test_time_limit_returns_a_feasible_incumbent_with_a_gap():
+    c = MPCController(MPCSettings(formulation="hmpc", horizon=25, solver="DAQP_BNB"))
+    inst, *_ = c.build_instance(observation("follow", seed=0))
+    c.problem.set(inst)
+    c.problem.problem.solve(solver=DAQP_BNB())  # compile; full solve for reference
+    full = c.problem.problem.value
+    nodes_full = c.problem.problem.solver_stats.extra_stats["nodes"]
+    limit = 0.004
+    t0 = time.perf_counter()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # CVXPY warns on user_limit ("may be inaccurate")
+        c.problem.problem.solve(solver=DAQP_BNB(), time_limit=limit, binary_start=np.ones(25))
+    elapsed = time.perf_counter() - t0
+    st = c.problem.problem.solver_stats.extra_stats
+    assert c.problem.problem.status in (cp.USER_LIMIT, cp.OPTIMAL)
+    assert c.problem.max_violation() < 1e-5
+    assert c.problem.problem.value >= full - 1e-6 * abs(full)
+    if c.problem.problem.status == cp.USER_LIMIT:
+        assert st["nodes"] < nodes_full
+        assert np.isfinite(st["gap"]) or st["bound"] == -np.inf
+        assert c.problem.problem.value - st["bound"] >= -1e-6
+    # honoured approximately: the limit bounds the search, plus setup and CVXPY overhead
+    assert elapsed < limit + 0.1
+
+
+def test_compiled_problem_equals_prob_solve(family):
+    fam, sets = family
+    comp = CompiledProblem(fam.problem)
+    for kw, warm in sets[:4]:
+        fam.set(**kw)
+        fam.problem.solve(solver=DAQP_BNB())
+        v1, x1, st1 = fam.problem.value, fam.values(), fam.problem.status
+        comp.solve(binary_start=warm)
+        assert comp.status == st1
+        assert rel(comp.value, v1) < 1e-9
+        x2 = fam.values()
+        for k in x1:
+            assert np.allclose(x1[k], x2[k], atol=1e-6), k
+    # warm start as {variable: values}
+    comp.solve(binary_start={fam.x["n"]: np.ones(6)})
+    assert comp.status == cp.OPTIMAL
+
+
+def test_solver_instances_share_the_compiled_chain(hmpc8):
+    """A fresh DAQP_BNB() per solve (as mpc.solvers does) must not recompile."""
+    prob = hmpc8.problem
+    inst, *_ = hmpc8.build_instance(observation("free", seed=0))
+    prob.set(inst)
+    prob.problem.solve(solver=DAQP_BNB())
+    key = id(prob.problem._cache.param_prog)
+    prob.problem.solve(solver=DAQP_BNB())
+    assert id(prob.problem._cache.param_prog) == key
+    assert DAQP_BNB() == DAQP_BNB() and hash(DAQP_BNB()) == hash(DAQP_BNB())
+
+
+def test_regularization_is_exact_at_binary_points():
+    """rho (n^2 - n) vanishes at n in {0, 1}: a 2-variable MIQP with a known answer."""
+    import scipy.sparse as sp
+
+    # min (x - 0.7)^2 + 0.3 n  s.t.  x <= 2 n,  x >= 0,  n binary  ->  n = 1, x = 0.7, value 0.3
+    P = sp.csc_matrix(np.diag([2.0, 0.0]))
+    qp = QPData(P=P, q=np.array([-1.4, 0.3]), offset=0.49, Aeq=sp.csr_matrix((0, 2)), beq=np.zeros(0),
+                G=sp.csr_matrix(np.array([[1.0, -2.0], [-1.0, 0.0]])), h=np.zeros(2),
+                lb=np.array([-np.inf, 0.0]), ub=np.array([np.inf, 1.0]), bin_idx=np.array([1]))
+    for method in ("python", "native"):
+        res = solve_miqp(qp, method=method, reducer=Reducer())
+        assert res.status == "optimal"
+        assert res.obj == pytest.approx(0.3, abs=1e-9)
+        assert res.x[1] == 1.0 and res.x[0] == pytest.approx(0.7, abs=1e-7)
