@@ -1,11 +1,51 @@
-"""`sumo-eacc paper` (not implemented yet)."""
+"""`sumo-eacc paper --out DIR [--quick] [--workers K] [--solver NAME]`: the paper's tables and
+figures reproduced in SUMO.
+
+Writes ``DIR/report.md`` (our numbers beside the paper's), ``DIR/results.json`` and the PNG
+figures; every simulation runs in its own process in ``DIR/runs/<name>/`` and a rerun into the
+same DIR reuses every finished run. See ``sumo_eacc.studies.paper``.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
 
 from ..errors import InputError
 
 
 def add_arguments(parser):
-    parser.add_argument("rest", nargs="*")
+    parser.add_argument("--out", required=True, metavar="DIR", help="output folder (runs reused on rerun)")
+    parser.add_argument("--quick", action="store_true",
+                        help="short smoke version: runs capped at 200 s, N=25 at a few dozen steps")
+    parser.add_argument("--workers", default="2", metavar="K", help="simulations in parallel (default 2)")
+    parser.add_argument("--solver", default=None, metavar="NAME",
+                        help="HMPC-EACC solver (default: fastest exact installed); the baseline keeps its default")
+    parser.add_argument("--until", default=None, metavar="S",
+                        help="cap every run at S seconds of simulated time (development / tests)")
 
 
-def main(args):
-    raise InputError("'paper' is not implemented yet")
+def main(args) -> int:
+    from ..studies.paper import reproduce, summary_lines
+    from .run import KNOWN_SOLVERS, _number
+
+    workers = _number("--workers", args.workers, int, lo=1, hi=64)
+    until = _number("--until", args.until, float, lo=0, hi=1e6, lo_open=True)
+    solver = args.solver
+    if solver is not None:
+        match = [s for s in KNOWN_SOLVERS if s.upper() == solver.upper() and s != "default"]
+        if not match:
+            raise InputError(f"unknown solver {solver!r}; choose from {', '.join(s for s in KNOWN_SOLVERS if s != 'default')}")
+        solver = match[0]
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        raise InputError(f"--out {out} exists and is not a folder")
+    res = reproduce(out, quick=args.quick, workers=workers, solver=solver, until_cap=until,
+                    command="sumo-eacc " + " ".join(sys.argv[1:]) if len(sys.argv) > 1 else "sumo-eacc paper")
+    print("\n".join(summary_lines(res)))
+    print(f"\nreport: {out / 'report.md'}; results: {out / 'results.json'}; figures: {', '.join(res['figures'])}")
+    if res["failed"]:
+        for f in res["failed"]:
+            print(f"FAILED {f['name']}: {f['error']}", file=sys.stderr)
+        return 1
+    return 0
