@@ -1,11 +1,16 @@
-"""`sumo-eacc report` (not implemented yet)."""
+"""`sumo-eacc report DIR`: aggregate a sweep folder into DIR/report.md and PNG plots."""
 
-from ..errors import InputError
+from __future__ import annotations
 
 
 def add_arguments(parser):
-    parser.add_argument("rest", nargs="*")
+    parser.add_argument("dir", metavar="DIR", help="a sweep folder (with results.parquet and study.json)")
 
 
-def main(args):
-    raise InputError("'report' is not implemented yet")
+def main(args) -> int:
+    from ..studies.report import build_report
+
+    files = build_report(args.dir)
+    for name in files:
+        print(files[name])
+    return 0

@@ -833,18 +833,28 @@ def _lock(out_dir: Path):
         fh.close()
 
 
-def _dask_client(address: str):
+def check_dask_address(address: str) -> int | None:
+    """K for 'local:K', None for a scheduler address; InputError when malformed or no Dask."""
     try:
-        from distributed import Client, LocalCluster
+        import distributed  # noqa: F401
     except ImportError:
         raise InputError("--dask needs the 'distributed' package (pip install sumo-eacc[dask])") from None
-    if address.startswith("local:"):
-        try:
-            k = int(address.split(":", 1)[1])
-        except ValueError:
-            raise InputError(f"--dask local:K needs an integer K, got {address!r}") from None
-        if not 1 <= k <= 512:
-            raise InputError(f"--dask local:K: K must be in [1, 512], got {k}")
+    address = address.strip()
+    if address.startswith("local"):
+        head, _, k = address.partition(":")
+        if head != "local" or not k.isdigit() or not 1 <= int(k) <= 512:
+            raise InputError(f"--dask local:K needs an integer K in [1, 512], got {address!r}")
+        return int(k)
+    if not address:
+        raise InputError("--dask needs a scheduler address (tcp://host:8786) or local:K")
+    return None
+
+
+def _dask_client(address: str):
+    from distributed import Client, LocalCluster
+
+    k = check_dask_address(address)
+    if k is not None:
         cluster = LocalCluster(n_workers=k, threads_per_worker=1, processes=True,
                                dashboard_address=None, silence_logs=40)
         return Client(cluster), cluster
@@ -875,6 +885,8 @@ def run_study(study: Study, out_dir, workers: int = 2, dask: str | None = None,
     out_dir = Path(out_dir).resolve()
     if workers < 1:
         raise InputError(f"--workers must be >= 1, got {workers}")
+    if dask is not None:
+        check_dask_address(dask)
     with _lock(out_dir):
         runs_dir = out_dir / "runs"
         runs_dir.mkdir(parents=True, exist_ok=True)

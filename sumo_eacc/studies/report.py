@@ -1,0 +1,312 @@
+"""Aggregate a sweep folder into ``report.md`` and PNG plots.
+
+``build_report(out_dir) -> dict[name, Path]`` reads ``DIR/results.parquet`` (or ``.csv``) and
+``DIR/study.json`` and writes, each atomically:
+
+* ``report.md`` — overview, savings per scenario × controller/horizon, safety counts, solve
+  times and wall cost, the failed runs with their error;
+* ``report_savings.png`` — savings vs the reference controller: box + jittered points per
+  controller/horizon, one panel per scenario (only when the study has a reference);
+* ``report_fuel_time.png`` — fuel vs trip time, one panel per scenario, colour = controller/horizon.
+
+Groups are ``controller`` plus ``N=<horizon>`` for MPC controllers (``N=default`` when the grid
+left the horizon to the scenario); every other grid column varies inside a group.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import uuid
+from pathlib import Path
+
+from ..errors import InputError
+from .sweep import read_results
+
+FIG_DPI = 130
+
+
+def _group(row) -> str:
+    c = row["controller"]
+    if c in ("sumo", "glosa"):
+        return c
+    h = row.get("horizon")
+    try:
+        return f"{c} N={int(h)}"
+    except (TypeError, ValueError):
+        return f"{c} N=default"
+
+
+def _order(groups) -> list[str]:
+    rank = {"sumo": 0, "glosa": 1, "baseline": 2, "hmpc": 3}
+
+    def key(g: str):
+        name, _, n = g.partition(" N=")
+        return (rank.get(name, 9), name, int(n) if n.isdigit() else -1)
+    return sorted(set(groups), key=key)
+
+
+def _fmt(v, nd=1) -> str:
+    if v is None:
+        return "–"
+    try:
+        f = float(v)
+    except (TypeError, ValueError):
+        return str(v)
+    if math.isnan(f):
+        return "–"
+    if f == int(f) and abs(f) < 1e12 and nd == 0:
+        return str(int(f))
+    return f"{f:.{nd}f}"
+
+
+def _md_table(header: list[str], rows: list[list]) -> str:
+    def cell(x) -> str:
+        return str(x).replace("|", "\\|").replace("\n", " ")
+    out = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    out += ["| " + " | ".join(cell(x) for x in r) + " |" for r in rows]
+    return "\n".join(out)
+
+
+def _atomic_text(path: Path, text: str) -> None:
+    tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex[:8]}.tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+def _atomic_fig(fig, path: Path) -> None:
+    tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex[:8]}.tmp")
+    try:
+        fig.savefig(tmp, format="png", dpi=FIG_DPI, bbox_inches="tight")
+        os.replace(tmp, path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+
+
+def _scen_label(s: str) -> str:
+    return Path(str(s)).name or str(s)
+
+
+def _panels(n: int):
+    import matplotlib.pyplot as plt
+
+    cols = min(n, 3)
+    rows = math.ceil(n / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(5.2 * cols + 0.6, 4.3 * rows), squeeze=False)
+    flat = [ax for row in axes for ax in row]
+    for ax in flat[n:]:
+        ax.set_visible(False)
+    return fig, flat[:n]
+
+
+def _colors(groups: list[str]) -> dict:
+    import matplotlib
+
+    cmap = matplotlib.colormaps["tab10"]
+    return {g: cmap(i % 10) for i, g in enumerate(groups)}
+
+
+def plot_savings(df, reference: str, path: Path) -> bool:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    d = df[(df["status"] == "ok") & df["savings_pct"].notna() & (df["controller"] != reference)]
+    if d.empty:
+        return False
+    groups = _order(d["group"])
+    colors = _colors(groups)
+    scenarios = list(dict.fromkeys(d["scenario"]))
+    fig, axes = _panels(len(scenarios))
+    rng = np.random.default_rng(0)
+    for ax, scen in zip(axes, scenarios):
+        ds = d[d["scenario"] == scen]
+        present = [g for g in groups if (ds["group"] == g).any()]
+        data = [ds.loc[ds["group"] == g, "savings_pct"].to_numpy(float) for g in present]
+        pos = np.arange(1, len(present) + 1)
+        bp = ax.boxplot(data, positions=pos, widths=0.55, patch_artist=True, showfliers=False,
+                        medianprops={"color": "black", "linewidth": 1.6})
+        for patch, g in zip(bp["boxes"], present):
+            patch.set_facecolor(colors[g])
+            patch.set_alpha(0.35)
+        for p, g, vals in zip(pos, present, data):
+            ax.scatter(p + rng.uniform(-0.16, 0.16, len(vals)), vals, s=26, color=colors[g],
+                       edgecolor="black", linewidth=0.5, zorder=3)
+            ax.annotate(f"n={len(vals)}", (p, 1.0), xycoords=("data", "axes fraction"), ha="center",
+                        va="bottom", fontsize=9, color="0.3")
+        ax.axhline(0.0, color="0.4", linewidth=1, linestyle="--")
+        ax.set_xticks(pos, present, rotation=20 if len(present) > 3 else 0, ha="right" if len(present) > 3 else "center")
+        ax.set_title(_scen_label(scen), fontsize=12, pad=16)
+        ax.set_ylabel(f"fuel savings vs {reference} [%] (per km)", fontsize=11)
+        ax.grid(axis="y", alpha=0.3)
+        ax.tick_params(labelsize=10)
+    fig.suptitle("Fuel savings per controller and horizon", fontsize=13)
+    fig.tight_layout()
+    _atomic_fig(fig, path)
+    plt.close(fig)
+    return True
+
+
+def plot_fuel_time(df, path: Path) -> bool:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    d = df[(df["status"] == "ok") & df["fuel_g"].notna() & df["trip_time_s"].notna()]
+    if d.empty:
+        return False
+    groups = _order(d["group"])
+    colors = _colors(groups)
+    markers = "osD^vP*X"
+    scenarios = list(dict.fromkeys(d["scenario"]))
+    fig, axes = _panels(len(scenarios))
+    for ax, scen in zip(axes, scenarios):
+        ds = d[d["scenario"] == scen]
+        for i, g in enumerate(groups):
+            dg = ds[ds["group"] == g]
+            if dg.empty:
+                continue
+            ax.scatter(dg["trip_time_s"], dg["fuel_g"], s=40, color=colors[g], marker=markers[i % len(markers)],
+                       edgecolor="black", linewidth=0.5, label=f"{g} ({len(dg)})", alpha=0.9)
+        ax.set_title(_scen_label(scen), fontsize=12)
+        ax.set_xlabel("trip time [s] (longest bus; capped by until_s)", fontsize=11)
+        ax.set_ylabel("fuel [g] (all controlled buses)", fontsize=11)
+        ax.grid(alpha=0.3)
+        ax.tick_params(labelsize=10)
+        ax.legend(fontsize=9, loc="best", framealpha=0.85)
+    fig.suptitle("Fuel vs trip time (each point = one run)", fontsize=13)
+    fig.tight_layout()
+    _atomic_fig(fig, path)
+    plt.close(fig)
+    return True
+
+
+def _stats(vals) -> str:
+    import numpy as np
+
+    v = np.asarray([x for x in vals if x is not None and not (isinstance(x, float) and math.isnan(x))], float)
+    if not len(v):
+        return "–"
+    if len(v) == 1:
+        return f"{v[0]:.1f}"
+    return f"{v.mean():.1f} ± {v.std(ddof=1):.1f} [{v.min():.1f}, {v.max():.1f}]"
+
+
+def build_report(out_dir) -> dict[str, Path]:
+    out_dir = Path(out_dir)
+    if not out_dir.is_dir():
+        raise InputError(f"not a sweep folder: {out_dir}")
+    df = read_results(out_dir)
+    if df.empty:
+        raise InputError(f"{out_dir}: the results table has no rows")
+    missing = {"run_id", "status", "scenario", "controller"} - set(df.columns)
+    if missing:
+        raise InputError(f"{out_dir}: results table lacks column(s) {', '.join(sorted(missing))}")
+    try:
+        info = json.loads((out_dir / "study.json").read_text())
+    except (OSError, ValueError):
+        info = {}
+    study = info.get("study", {})
+    reference = study.get("reference")
+    df = df.copy()
+    df["group"] = [_group(r) for _, r in df.iterrows()]
+    ok = df[df["status"] == "ok"]
+    files: dict[str, Path] = {}
+
+    lines = [f"# Study report: {study.get('name', out_dir.name)}", ""]
+    if study.get("description"):
+        lines += [study["description"], ""]
+    counts = df["status"].value_counts().to_dict()
+    lines += [f"- folder: `{out_dir.resolve()}`",
+              f"- study file: `{study.get('path', '?')}` (sha256 {str(study.get('sha256', ''))[:12]})",
+              f"- runs: {len(df)} — ok {counts.get('ok', 0)}, failed {counts.get('failed', 0)}, "
+              f"pending {counts.get('pending', 0)}",
+              f"- reference for savings: {reference or 'none'} (savings = 1 − fuel/fuel_ref per km, "
+              "same other settings)"]
+    grid = study.get("grid") or {}
+    if grid:
+        lines.append("- grid: " + "; ".join(f"{k} = {v}" for k, v in grid.items()))
+    if study.get("until_s"):
+        lines.append(f"- until_s cap: {study['until_s']:g} s")
+    v = info.get("versions") or {}
+    if v:
+        git = v.get("git") or {}
+        lines.append(f"- versions: sumo-eacc {v.get('sumo-eacc')}, SUMO {v.get('sumo')}, cvxpy {v.get('cvxpy')}, "
+                     f"python {v.get('python')}; git {str(git.get('commit', '?'))[:10]}"
+                     + (" (dirty)" if git.get("dirty") else ""))
+    sess = [s for s in info.get("sessions", []) if s.get("finished_unix")]
+    if sess and sess[-1].get("runs_per_hour"):
+        s = sess[-1]
+        lines.append(f"- last session: {s.get('backend')}, {s.get('ok', 0) + s.get('failed', 0)} runs in "
+                     f"{s.get('wall_s', 0):.0f} s = {s['runs_per_hour']:.0f} runs/h, "
+                     f"{_fmt(s.get('sim_s_per_wall_s'), 2)} simulated s per wall s")
+    lines.append("")
+
+    if plot_savings(df, reference, out_dir / "report_savings.png") if reference else False:
+        files["report_savings.png"] = out_dir / "report_savings.png"
+        lines += ["## Fuel savings", "", "![savings](report_savings.png)", ""]
+    if plot_fuel_time(df, out_dir / "report_fuel_time.png"):
+        files["report_fuel_time.png"] = out_dir / "report_fuel_time.png"
+        lines += ["## Fuel vs trip time", "", "![fuel vs trip time](report_fuel_time.png)", ""]
+
+    groups = _order(ok["group"]) if len(ok) else []
+    if len(ok):
+        rows = []
+        for scen in dict.fromkeys(ok["scenario"]):
+            for g in groups:
+                d = ok[(ok["scenario"] == scen) & (ok["group"] == g)]
+                if d.empty:
+                    continue
+                rows.append([_scen_label(scen), g, len(d), _fmt(d["fuel_g"].mean()),
+                             _fmt(d["fuel_l_per_100km"].mean()), _fmt(d["distance_km"].mean(), 3),
+                             _fmt(d["trip_time_s"].mean()), _stats(d["savings_pct"].tolist())])
+        lines += ["## Fuel and trip time (means over the runs of a group)", "",
+                  _md_table(["scenario", "controller", "runs", "fuel [g]", "fuel [L/100km]", "distance [km]",
+                             "trip time [s]", "savings [%] mean ± sd [min, max]"], rows), ""]
+        rows = []
+        for g in groups:
+            d = ok[ok["group"] == g]
+            ev = (d[["collisions", "red_light_violations", "bus_stops_missed"]].fillna(0).sum(axis=1) > 0).sum()
+            rows.append([g, len(d), _fmt(d["collisions"].sum(), 0), _fmt(d["red_light_violations"].sum(), 0),
+                         _fmt(d["bus_stops_missed"].sum(), 0), _fmt(d["emergency_brakes"].sum(), 0),
+                         _fmt(d["min_gap_margin_m"].min(), 2), int(ev)])
+        lines += ["## Safety (sums over runs)", "",
+                  _md_table(["controller", "runs", "collisions", "red-light violations", "stops missed",
+                             "supervisor clamps", "min gap margin [m]", "runs with an event"], rows), ""]
+        rows = []
+        for g in groups:
+            d = ok[ok["group"] == g]
+            for solver in dict.fromkeys(d["solver"].fillna("default")):
+                ds = d[d["solver"].fillna("default") == solver]
+                sim, wall = ds["sim_s"].sum(), ds["wall_s"].sum()
+                rows.append([g, solver if g not in ("sumo", "glosa") else "–", len(ds),
+                             _fmt(ds["solve_ms_median"].median()), _fmt(ds["solve_ms_p95"].max()),
+                             _fmt(ds["fallbacks"].sum(), 0), _fmt(ds["wall_s"].mean()),
+                             _fmt(sim / wall if wall else None, 2)])
+        lines += ["## Solve time and cost", "",
+                  "solve ms: median over runs of the per-run median; p95: the worst per-run p95. "
+                  "wall = whole run process (start-up, SUMO, controller, writing).", "",
+                  _md_table(["controller", "solver", "runs", "solve ms median", "solve ms p95 (max)",
+                             "fallback steps", "wall s per run", "sim s per wall s"], rows), ""]
+    failed = df[df["status"] == "failed"]
+    lines += ["## Failed runs", ""]
+    if failed.empty:
+        lines += ["None.", ""]
+    else:
+        rows = [[r["run_id"], _scen_label(r["scenario"]), r["group"], str(r.get("error") or "")[:300]]
+                for _, r in failed.iterrows()]
+        lines += [f"{len(failed)} run(s) failed; the next `sumo-eacc sweep` of the same study retries them "
+                  "(details in `runs/<run_id>/failed.json` and `log.txt`).", "",
+                  _md_table(["run_id", "scenario", "controller", "error"], rows), ""]
+    pending = df[df["status"] == "pending"]
+    if len(pending):
+        lines += [f"{len(pending)} run(s) not run yet (interrupted sweep): rerun the same sweep command.", ""]
+    path = out_dir / "report.md"
+    _atomic_text(path, "\n".join(lines))
+    files["report.md"] = path
+    return files
