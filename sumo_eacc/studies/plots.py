@@ -278,7 +278,8 @@ def light_schedules(bus: pd.DataFrame, net_file: Path | None, additional_files=(
             iv = program_intervals(prog, link, t0, t1)
             obs_t = rows["time_s"].to_numpy(float) - dt / 2   # state reported at t is the one of [t-dt, t)
             obs = np.array([signal_class(s[:1]) for s in rows["next_tls_state"].astype(str)])
-            agree = float(np.mean(_class_at(iv, obs_t) == obs)) if len(obs) else None
+            iv_chk = program_intervals(prog, link, t0 - 2 * dt, t1)
+            agree = float(np.mean(_class_at(iv_chk, obs_t) == obs)) if len(obs) else None
             out.append(LightSchedule(tls, pos, iv, "program", link, agree))
         else:
             out.append(LightSchedule(tls, pos, _trace_intervals(rows, dt), "trace", link, None))

@@ -1,0 +1,124 @@
+"""compare: run execution (reuse, spec changes, failures), table, CLI errors, a short real run."""
+
+from __future__ import annotations
+
+import csv
+import json
+import subprocess
+import sys
+
+import pytest
+
+from sumo_eacc.cli import main as cli_main
+from sumo_eacc.errors import InputError
+from sumo_eacc.studies import compare
+from sumo_eacc.studies.compare import RunSpec, execute_runs
+
+
+class FakeRunner:
+    """Writes a minimal summary.json instead of simulating; counts calls."""
+
+    def __init__(self, fail: dict | None = None):
+        self.calls: list[str] = []
+        self.fail = fail or {}
+
+    def __call__(self, spec: RunSpec, run_dir):
+        self.calls.append(spec.name)
+        if spec.name in self.fail:
+            return self.fail[spec.name], f"error: {spec.name} broke"
+        run_dir.mkdir(parents=True, exist_ok=True)
+        (run_dir / "summary.json").write_text(json.dumps({"fuel_g": 100.0 + len(spec.name), "trip_time_s": 10.0}))
+        return 0, ""
+
+
+def _specs(until=10.0):
+    return [RunSpec("a", "x", "sumo", until_s=until), RunSpec("b", "x", "baseline", horizon=8, until_s=until)]
+
+
+def test_execute_reuses_finished_runs_and_reruns_changed_specs(tmp_path):
+    r = FakeRunner()
+    out = execute_runs(_specs(), tmp_path, workers=2, runner=r, log=lambda s: None)
+    assert sorted(r.calls) == ["a", "b"] and {o.status for o in out.values()} == {"done"}
+    assert (tmp_path / "a" / "spec.json").is_file()
+    mtime = (tmp_path / "a" / "summary.json").stat().st_mtime_ns
+    out = execute_runs(_specs(), tmp_path, workers=2, runner=r, log=lambda s: None)
+    assert sorted(r.calls) == ["a", "b"]                     # no second simulation
+    assert {o.status for o in out.values()} == {"reused"}
+    assert (tmp_path / "a" / "summary.json").stat().st_mtime_ns == mtime
+    execute_runs(_specs(until=20.0), tmp_path, workers=1, runner=r, log=lambda s: None)
+    assert sorted(r.calls) == ["a", "a", "b", "b"]            # other settings: run again
+
+
+def test_execute_records_failures_and_stops_on_input_errors(tmp_path):
+    r = FakeRunner(fail={"a": 1})
+    out = execute_runs(_specs(), tmp_path, workers=1, runner=r, log=lambda s: None)
+    assert out["a"].status == "failed" and "broke" in out["a"].error
+    assert out["b"].status == "done"
+    r2 = FakeRunner(fail={"a": 2})
+    with pytest.raises(InputError, match="broke"):
+        execute_runs(_specs(), tmp_path / "2", workers=1, runner=r2, log=lambda s: None)
+    with pytest.raises(InputError, match="duplicate"):
+        execute_runs([RunSpec("a", "x", "sumo")] * 2, tmp_path / "3", runner=r, log=lambda s: None)
+
+
+def test_runspec_argv_drops_mpc_options_for_peers(tmp_path):
+    a = RunSpec("s", "paper_corridor", "sumo", horizon=8, prediction="pmpc", solver="SCIP", until_s=20).argv(tmp_path)
+    assert "--horizon" not in a and "--solver" not in a and a[a.index("--until") + 1] == "20"
+    b = RunSpec("h", "paper_corridor", "hmpc", horizon=15, prediction="ftmpc").argv(tmp_path)
+    assert b[b.index("--horizon") + 1] == "15" and b[b.index("--prediction") + 1] == "ftmpc"
+    assert b[:3] == [sys.executable, "-m", "sumo_eacc"]
+
+
+def test_table_savings_and_csv():
+    rows = [compare.controller_row("baseline", {"fuel_g": 200.0, "fuel_hbefa_g": 250.0, "trip_time_s": 100.0}),
+            compare.controller_row("hmpc", {"fuel_g": 180.0, "fuel_hbefa_g": 240.0, "trip_time_s": 101.0})]
+    compare.add_savings(rows, "baseline")
+    assert rows[0]["savings_pct"] == 0.0
+    assert rows[1]["savings_pct"] == pytest.approx(10.0)
+    assert rows[1]["savings_hbefa_pct"] == pytest.approx(4.0)
+    md = compare.markdown_table(rows)
+    assert md.count("\n") == 3 and "| hmpc | 180.0 |" in md and "10.00" in md
+    parsed = list(csv.DictReader(compare.csv_text(rows).splitlines()))
+    assert parsed[1]["controller"] == "hmpc" and float(parsed[1]["savings_pct"]) == pytest.approx(10.0)
+
+
+@pytest.mark.parametrize("argv, needle", [
+    (["compare", "paper_corridor", "--controllers", "hmpc,foo", "--out", "X"], "unknown controller 'foo'"),
+    (["compare", "no_such_scenario_xyz", "--controllers", "sumo", "--out", "X"], "scenario not found"),
+    (["compare", "paper_corridor", "--controllers", "sumo", "--reference", "hmpc", "--out", "X"], "--reference"),
+    (["compare", "paper_corridor", "--controllers", "sumo", "--until", "-5", "--out", "X"], "--until"),
+    (["compare", "paper_corridor", "--controllers", "sumo,sumo", "--out", "X"], "twice"),
+    (["compare", "paper_corridor", "--controllers", "hmpc", "--solver", "NOPE", "--out", "X"], "unknown solver"),
+])
+def test_bad_input_is_one_line_exit_2(argv, needle, capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert cli_main(argv) == 2
+    err = capsys.readouterr().err
+    assert needle in err and err.count("\n") == 1 and "Traceback" not in err
+    assert not (tmp_path / "X" / "runs").exists()
+
+
+@pytest.mark.sumo
+def test_compare_short_run_sumo_and_baseline_then_reuse(tmp_path):
+    out = tmp_path / "cmp"
+    cmd = [sys.executable, "-m", "sumo_eacc", "compare", "paper_corridor", "--controllers", "sumo,baseline",
+           "--reference", "sumo", "--until", "25", "--out", str(out)]
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    assert "| sumo |" in p.stdout and "| baseline |" in p.stdout
+    for name in ("compare.md", "compare.csv", "compare.json", "space_time.png", "speed.png", "fuel_rate.png"):
+        assert (out / name).is_file() and (out / name).stat().st_size > 0, name
+    res = json.loads((out / "compare.json").read_text())
+    rows = {r["controller"]: r for r in res["rows"]}
+    assert rows["sumo"]["savings_pct"] == 0.0
+    assert rows["baseline"]["solve_ms_median"] is not None and rows["sumo"]["solve_ms_median"] is None
+    assert rows["baseline"]["rms_jerk_mps3"] is not None
+    for r in rows.values():
+        assert r["collisions"] == 0 and r["fuel_g"] > 0 and r["fuel_hbefa_g"] > 0
+    md = (out / "compare.md").read_text()
+    assert "savings relative to **sumo**" in md and "![space_time](space_time.png)" in md
+    mtimes = {c: (out / "runs" / c / "summary.json").stat().st_mtime_ns for c in ("sumo", "baseline")}
+    p2 = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+    assert p2.returncode == 0, p2.stderr
+    assert "reusing 2 finished run(s)" in p2.stderr
+    assert mtimes == {c: (out / "runs" / c / "summary.json").stat().st_mtime_ns for c in ("sumo", "baseline")}
