@@ -350,7 +350,8 @@ def report_markdown(res: dict) -> str:
              "0/+1/0/−1 %, no lights or stops). The lead (the paper's *preceding vehicle*) replays the ADVISOR "
              "Denver 16th Street Mall bus cycle (1289 s, 2.6 km) with speedMode 0; the HMPC-EACC bus follows it. "
              "The preceding vehicle's fuel is the lead's own trace through the same bus model. "
-             f"Runs end at t = {_f(runs.get('t1_pmpc_n8', {}).get('until_s'), 0)} s (end of the cycle).")
+             f"Runs end at t = {_f(runs.get('t1_pmpc_n8', {}).get('until_s'), 0)} s"
+             f"{' (end of the cycle)' if not cfg['quick'] and cfg.get('until_cap_s') is None else ' (truncated)'}.")
     L.append("- **Table II / Fig. 7** — `networks/paper_corridor` (2.55 km, fixed-time lights TS1/TS3/TS5, "
              "bus stops BS2/BS4/BS6 with 10 s dwell, grades up to ±2 %, 30 km/h zone, light cross traffic), "
              "lead replaying the same cycle ahead of the bus. Both controllers have the lead's future speeds "
@@ -408,9 +409,11 @@ def report_markdown(res: dict) -> str:
     for n in (8, 15):
         row = t2.get(f"n{n}", {})
         if row.get("savings_pct") is not None:
-            L.append(f"- N = {n}: trip time HMPC vs baseline {_f(row.get('trip_time_hmpc_s'), 1)} vs "
-                     f"{_f(row.get('trip_time_baseline_s'), 1)} s ({_pct(-row['trip_time_diff_pct'] if row.get('trip_time_diff_pct') is not None else None)} "
-                     f"longer; paper: within 0.1 %); savings per km {_pct(row.get('savings_per_km_pct'))}; "
+            longer = -row["trip_time_diff_pct"] if row.get("trip_time_diff_pct") is not None else None
+            L.append(f"- N = {n}: trip time HMPC {_f(row.get('trip_time_hmpc_s'), 1)} s vs baseline "
+                     f"{_f(row.get('trip_time_baseline_s'), 1)} s (HMPC {_pct(longer)}; paper: −0.07 % / −0.18 %)"
+                     f"{'' if row.get('arrived_hmpc') and row.get('arrived_baseline') else ' — not both arrived: truncated at until'}; "
+                     f"savings per km {_pct(row.get('savings_per_km_pct'))}; "
                      f"SUMO HBEFA4 fuel model on the same traces: {_pct(row.get('savings_hbefa_pct'))}; idle with engine on "
                      f"{_f(row.get('idle_baseline_s'), 0)} s (baseline) vs {_f(row.get('idle_hmpc_s'), 0)} s (HMPC).")
     L.append("")

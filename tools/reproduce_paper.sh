@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Full reproduction of the paper's tables and figures in SUMO, then (only if every run finished)
+# a copy of report.md, results.json and the figures into docs/paper_reproduction/.
+#   tools/reproduce_paper.sh [extra sumo-eacc paper options, e.g. --workers 2 --solver DAQP_BNB]
+# Rerunning reuses every finished run in results/paper/runs/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+if [ -f /work/venv/bin/activate ] && [ -z "${VIRTUAL_ENV:-}" ]; then . /work/venv/bin/activate; fi
+OUT=${OUT:-results/paper}
+start=$(date +%s)
+set +e
+sumo-eacc paper --out "$OUT" "$@"
+rc=$?
+set -e
+echo "wall time: $(( ($(date +%s) - start) / 60 )) min (exit $rc)"
+if [ "$rc" -eq 0 ] && python -c "import json,sys; r=json.load(open('$OUT/results.json')); sys.exit(0 if r['complete'] and not r['config']['quick'] else 1)"; then
+  mkdir -p docs/paper_reproduction
+  cp "$OUT"/report.md "$OUT"/results.json "$OUT"/*.png docs/paper_reproduction/
+  echo "copied to docs/paper_reproduction/"
+else
+  echo "not copied: the run was incomplete or quick" >&2
+fi
+exit "$rc"
