@@ -21,6 +21,17 @@ def hmpc():
     return MPCController(MPCSettings(formulation="hmpc", horizon=8, solver="SCIP"))
 
 
+def _qp_problem(hmpc, inst, seed_cuts=True):
+    """The exact MIQP form of the controller's problem; cut pool seeded at the current speed."""
+    s = hmpc.settings
+    qp = MPCProblem(ProblemShape(8, True, "qp"), hmpc.const, s.weights, s.d_min_m, s.h_s_s, s.d_max_m, s.h_c_s,
+                    s.delta_ft_max_N / 1000, s.stop_tolerance_m)
+    if seed_cuts:
+        arrays = {k: getattr(inst, k) for k in ("x00", "x10", "x01", "alpha", "beta", "gamma")}
+        hmpc._seed_cuts(inst, np.full(9, inst.v0_mps), arrays | {"ft_max_kN": inst.ft_max_kN, "p_max_kW": inst.p_max_kW})
+    return qp
+
+
 @pytest.mark.parametrize("switching", [True, False])
 @pytest.mark.parametrize("form", ["qcqp", "qp"])
 def test_every_shape_is_dpp_and_dcp(hmpc, switching, form):
@@ -62,12 +73,7 @@ def test_stop_chords_are_inner_approximation():
 def test_qcqp_and_qp_forms_agree(hmpc, kind):
     """The MIQP (perspective + McCormick) is an exact reformulation of the paper's MIQCQP."""
     inst, *_ = hmpc.build_instance(observation(kind, seed=3))
-    s = hmpc.settings
-    qp = MPCProblem(ProblemShape(8, True, "qp"), hmpc.const, s.weights, s.d_min_m, s.h_s_s, s.d_max_m, s.h_c_s,
-                    s.delta_ft_max_N / 1000, s.stop_tolerance_m)
-    hmpc._seed_cuts(inst, np.full(9, inst.v0_mps), {k: getattr(inst, k) for k in
-                                                   ("x00", "x10", "x01", "alpha", "beta", "gamma")}
-                    | {"ft_max_kN": inst.ft_max_kN, "p_max_kW": inst.p_max_kW})
+    qp = _qp_problem(hmpc, inst)
     hmpc.problem.set(inst)
     ref = solvers.solve(hmpc.problem, "SCIP")
     qp.set(inst)
@@ -78,16 +84,11 @@ def test_qcqp_and_qp_forms_agree(hmpc, kind):
 
 @pytest.mark.parametrize("kind", KINDS)
 def test_every_installed_miqp_solver_reaches_the_same_objective(hmpc, kind):
-    s = hmpc.settings
     inst, *_ = hmpc.build_instance(observation(kind, seed=5))
     hmpc.problem.set(inst)
     ref = solvers.solve(hmpc.problem, "SCIP")
     assert ref.usable
-    qp = MPCProblem(ProblemShape(8, True, "qp"), hmpc.const, s.weights, s.d_min_m, s.h_s_s, s.d_max_m, s.h_c_s,
-                    s.delta_ft_max_N / 1000, s.stop_tolerance_m)
-    hmpc._seed_cuts(inst, np.full(9, inst.v0_mps), {k: getattr(inst, k) for k in
-                                                   ("x00", "x10", "x01", "alpha", "beta", "gamma")}
-                    | {"ft_max_kN": inst.ft_max_kN, "p_max_kW": inst.p_max_kW})
+    qp = _qp_problem(hmpc, inst)
     qp.set(inst)
     for name in solvers.installed("miqp"):
         r = solvers.solve(qp, name)
@@ -123,9 +124,7 @@ def test_fast_path_on_a_recorded_closed_loop_instance(hmpc):
 
     raw = json.loads((Path(__file__).parent / "closed_loop_instance_n8.json").read_text())
     inst = Instance(**{k: (np.asarray(v) if isinstance(v, list) else v) for k, v in raw.items()})
-    s = hmpc.settings
-    qp = MPCProblem(ProblemShape(8, True, "qp"), hmpc.const, s.weights, s.d_min_m, s.h_s_s, s.d_max_m, s.h_c_s,
-                    s.delta_ft_max_N / 1000, s.stop_tolerance_m)
+    qp = _qp_problem(hmpc, inst, seed_cuts=False)
     qp.set(inst)
     ref = solvers.solve(qp, "SCIP")
     assert ref.usable
