@@ -115,13 +115,15 @@ def plan_runs(quick: bool = False, solver: str | None = None, until_cap: float |
 
 # ---------------------------------------------------------------------------------- machine
 def machine_info() -> dict:
-    model = None
+    model, mhz = None, None
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.lower().startswith("model name"):
+            low = line.lower()
+            if low.startswith("model name") and model is None:
                 model = line.split(":", 1)[1].strip()
-                break
-    except OSError:
+            elif low.startswith("cpu mhz") and mhz is None:
+                mhz = float(line.split(":", 1)[1])
+    except (OSError, ValueError):
         pass
     try:
         usable = len(os.sched_getaffinity(0))
@@ -138,7 +140,7 @@ def machine_info() -> dict:
                 mem = round(int(line.split()[1]) / 1024 / 1024, 1)
     except (OSError, ValueError):
         pass
-    return {"cpu_model": model or platform.processor() or "unknown", "logical_cpus": os.cpu_count(),
+    return {"cpu_model": model or platform.processor() or "unknown", "cpu_mhz": mhz, "logical_cpus": os.cpu_count(),
             "usable_cpus": usable, "mem_gb": mem, "load_avg_1_5_15": load, "platform": platform.platform(),
             "python": platform.python_version()}
 
@@ -367,8 +369,9 @@ def report_markdown(res: dict) -> str:
                f"d_c = {cfg['mpc_settings']['d_max_m']} m + {cfg['mpc_settings']['h_c_s']} s·v; sensor range "
                f"{cfg['mpc_settings']['sensor_range_m']} m; no per-scenario tuning (the corridor's scenario file "
                "sets only dwell_s = 10).")
-    L.append(f"- **Machine** — {m['cpu_model']}, {m['logical_cpus']} logical CPUs ({m['usable_cpus']} usable), "
-             f"{m.get('mem_gb')} GB RAM, load average at start {m.get('load_avg_1_5_15')} (shared machine: other "
+    L.append(f"- **Machine** — {m['cpu_model']} ({_f(m.get('cpu_mhz'), 0)} MHz), {m['logical_cpus']} logical CPUs ({m['usable_cpus']} usable), "
+             f"{m.get('mem_gb')} GB RAM, load average at start {m.get('load_avg_1_5_15')}, at the end "
+             f"{cfg.get('load_avg_at_end')} (shared machine: other "
              f"jobs ran at the same time), {m['platform']}, Python {m['python']}.")
     L.append("")
     L.append("## Table I — vehicle following (N = 8)")
@@ -558,6 +561,13 @@ def reproduce(out: Path, quick: bool = False, workers: int = 2, solver: str | No
                 traces[s.name] = tr
     log("collecting results and drawing figures")
     res = collect(specs, outcomes, traces)
+    for r in res["runs"].values():   # paths relative to DIR (the folder can be moved / copied)
+        for k in ("dir", "summary_path"):
+            if r.get(k):
+                try:
+                    r[k] = str(Path(r[k]).resolve().relative_to(out.resolve()))
+                except ValueError:
+                    pass
     figs, fig_notes = make_figures(specs, outcomes, traces, out)
     solver_used = next((r.get("solver") for n, r in res["runs"].items() if n.startswith("t2_hmpc") and r.get("solver")),
                        None)
@@ -575,6 +585,7 @@ def reproduce(out: Path, quick: bool = False, workers: int = 2, solver: str | No
             "until_cap_s": until_cap, "started_utc": started,
             "finished_utc": datetime.now(timezone.utc).isoformat(timespec="seconds"),
             "wall_s": round(time.monotonic() - t_start, 1), "machine": machine,
+            "load_avg_at_end": machine_info()["load_avg_1_5_15"],
             "mpc_settings": MPCSettings().to_dict(), "runs": [asdict(s) for s in specs],
             "savings_definition": "(reference - host) / reference * 100, engine-model fuel_g; reference = "
                                   "preceding vehicle (Table I), baseline (Table II)",
