@@ -397,17 +397,17 @@ def plot_space_time(series: dict[str, pd.DataFrame], lights: list[LightSchedule]
     t1 = float(max(t.max() for t in t_all)) if t_all else 1.0
     _draw_lights(ax, lights, stops, t0, t1, 4.0)
     handles = []
+    styles = _styles(series)
     for i, (label, df) in enumerate(series.items()):
-        c = color_for(label, i)
-        ls_ = ":" if label.lower().startswith("lead") else "-"
+        c, ls_ = color_for(label, i), styles[label]
         ax.plot(df["time_s"], df["route_pos_m"], color=c, lw=1.3, ls=ls_, zorder=3)
         handles.append(Line2D([], [], color=c, ls=ls_, lw=1.5, label=label))
     for ls in lights:
         ax.annotate(ls.tls_id, (t1, ls.position_m), xytext=(4, 0), textcoords="offset points", va="center",
                     fontsize=9, annotation_clip=False)
     for st in stops:
-        ax.annotate(st.stop_id, (t0, 0.5 * (st.start_m + st.end_m)), xytext=(-4, 0), textcoords="offset points",
-                    va="center", ha="right", fontsize=8, color="#0f7f8c", annotation_clip=False)
+        ax.annotate(st.stop_id, (t1, 0.5 * (st.start_m + st.end_m)), xytext=(4, 0), textcoords="offset points",
+                    va="center", ha="left", fontsize=8, color="#0f7f8c", annotation_clip=False)
     handles += [Patch(color=STATE_COLORS["G"], label="green"), Patch(color=STATE_COLORS["Y"], label="amber"),
                 Patch(color=STATE_COLORS["R"], label="red"),
                 Patch(color="#17becf", alpha=0.35, label="bus stop")]
@@ -433,8 +433,7 @@ def plot_space_time(series: dict[str, pd.DataFrame], lights: list[LightSchedule]
         za, zb = (min(ts) - 10.0, max(ts) + 10.0) if ts else (t0, t1)
         _draw_lights(zax, lights, stops, za, zb, 6.0)
         for i, (label, df) in enumerate(series.items()):
-            ls_ = ":" if label.lower().startswith("lead") else "-"
-            zax.plot(df["time_s"], df["route_pos_m"], color=color_for(label, i), lw=1.5, ls=ls_, zorder=3)
+            zax.plot(df["time_s"], df["route_pos_m"], color=color_for(label, i), lw=1.5, ls=styles[label], zorder=3)
         zax.set_xlim(za, zb)
         zax.set_ylim(y0, y1)
         zax.set_xlabel("time [s]")
@@ -476,17 +475,35 @@ def plot_fuel_rate(series: dict[str, pd.DataFrame], path: Path, title: str = "")
     return _save(fig, path)
 
 
+_LINESTYLES = ["-", "--", "-.", (0, (5, 1.5, 1, 1.5, 1, 1.5))]
+
+
+def _styles(series: dict) -> dict:
+    """Line style per label: the lead dotted, each controller group (first word) its own style."""
+    groups: dict[str, object] = {}
+    out = {}
+    for label in series:
+        if label.lower().startswith("lead"):
+            out[label] = ":"
+            continue
+        g = label.split()[0]
+        if g not in groups:
+            groups[g] = _LINESTYLES[len(groups) % len(_LINESTYLES)]
+        out[label] = groups[g]
+    return out
+
+
 def plot_speed(series: dict[str, pd.DataFrame], path: Path, title: str = "") -> PlotResult:
     """Speed over time of every series with the first series' speed limit."""
     plt = _plt()
     fig, ax = plt.subplots(figsize=(12, 5), constrained_layout=True)
+    styles = _styles(series)
     first = True
     for i, (label, df) in enumerate(series.items()):
         if first and len(df) and not label.lower().startswith("lead"):
             ax.plot(df["time_s"], df["speed_limit_mps"] * 3.6, "k--", lw=0.9, label="speed limit")
             first = False
-        ls_ = ":" if label.lower().startswith("lead") else "-"
-        ax.plot(df["time_s"], df["speed_mps"] * 3.6, color=color_for(label, i), lw=1.1, ls=ls_, label=label)
+        ax.plot(df["time_s"], df["speed_mps"] * 3.6, color=color_for(label, i), lw=1.1, ls=styles[label], label=label)
     ax.set_xlabel("time [s]")
     ax.set_ylabel("speed [km/h]")
     ax.set_title(title or "Speed")
