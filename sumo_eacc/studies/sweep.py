@@ -797,10 +797,13 @@ def read_results(out_dir: Path):
     import pandas as pd
 
     out_dir = Path(out_dir)
-    if (out_dir / "results.parquet").is_file():
-        return pd.read_parquet(out_dir / "results.parquet")
-    if (out_dir / "results.csv").is_file():
-        return pd.read_csv(out_dir / "results.csv")
+    for name, reader in (("results.parquet", pd.read_parquet), ("results.csv", pd.read_csv)):
+        p = out_dir / name
+        if p.is_file():
+            try:
+                return reader(p)
+            except Exception as exc:  # noqa: BLE001 - any parse problem is bad input
+                raise InputError(f"{p}: cannot read the results table: {_one_line(exc)[:200]}") from None
     raise InputError(f"{out_dir}: no results.parquet or results.csv (run 'sumo-eacc sweep' first)")
 
 

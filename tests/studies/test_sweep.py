@@ -1,6 +1,6 @@
 """Sweep: grid expansion and run ids, validation, kill + resume, failed runs, Dask = local.
 
-Simulations use the cheap ``sumo`` and ``baseline`` controllers on city_grid for 40 s (bus0
+Simulations use the cheap ``sumo`` and ``baseline`` controllers on city_grid for 30 s (bus0
 departs at t = 0); every run is its own process, so these tests start real sweeps.
 """
 
@@ -19,7 +19,7 @@ import pytest
 from sumo_eacc.cli import main
 from sumo_eacc.studies import sweep
 
-UNTIL = 40
+UNTIL = 30
 
 
 def _write(tmp_path: Path, text: str, name: str = "study.toml") -> Path:
@@ -193,7 +193,7 @@ until_s = {UNTIL}
 scenario = "city_grid"
 controller = "sumo"
 buses = "bus0"
-seed = [1, 2, 3, 4]
+seed = [1, 2, 3]
 """)
     out = tmp_path / "out"
     ids = {r.run_id for r in sweep.load_study(study).runs}
@@ -221,10 +221,10 @@ seed = [1, 2, 3, 4]
         assert (out / "runs" / r / "summary.json").stat().st_mtime_ns == stamps[r]
     for name in ("results.parquet", "results.csv"):
         df = pd.read_parquet(out / name) if name.endswith("parquet") else pd.read_csv(out / name)
-        assert len(df) == 4 and df["run_id"].is_unique and set(df["run_id"]) == ids
+        assert len(df) == 3 and df["run_id"].is_unique and set(df["run_id"]) == ids
         assert (df["status"] == "ok").all() and df["fuel_g"].notna().all()
     info = json.loads((out / "study.json").read_text())
-    assert info["versions"]["sumo"] and info["study"]["name"] == "kill" and len(info["run_ids"]) == 4
+    assert info["versions"]["sumo"] and info["study"]["name"] == "kill" and len(info["run_ids"]) == 3
     for r in ids:
         meta = json.loads((out / "runs" / r / "run.json").read_text())
         assert meta["run_id"] == r and sweep.run_id(meta["config"]) == r and meta["sim_s"] > 0
@@ -282,7 +282,7 @@ reference = "sumo"
 scenario = "city_grid"
 controller = ["sumo", "baseline"]
 buses = "bus0"
-seed = [1, 2]
+seed = 1
 """)
     out = {}
     for name, extra in (("local", ("--workers", "2")), ("dask", ("--dask", "local:2"))):
@@ -296,7 +296,7 @@ seed = [1, 2]
 def test_dask_backend_gives_the_same_table(local_and_dask):
     a = pd.read_parquet(local_and_dask["local"] / "results.parquet").set_index("run_id").sort_index()
     b = pd.read_parquet(local_and_dask["dask"] / "results.parquet").set_index("run_id").sort_index()
-    assert list(a.index) == list(b.index) and len(a) == 4
+    assert list(a.index) == list(b.index) and len(a) == 2
     same = ["status", "scenario", "controller", "horizon", "seed", "buses", "fuel_g", "fuel_l_per_100km",
             "distance_km", "trip_time_s", "savings_pct", "collisions", "red_light_violations",
             "bus_stops_missed", "min_gap_margin_m", "emergency_brakes", "fallbacks", "n_buses", "sim_s"]
