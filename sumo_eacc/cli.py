@@ -47,8 +47,9 @@ def main(argv: list[str] | None = None) -> int:
     except InputError as exc:
         print(f"sumo-eacc {args.command}: error: {exc}", file=sys.stderr)
         return 2
-    except (FileNotFoundError, PermissionError, IsADirectoryError) as exc:
-        print(f"sumo-eacc {args.command}: error: {exc.strerror or exc}: {exc.filename}", file=sys.stderr)
+    except OSError as exc:  # unreadable/unwritable paths (a file where a folder must be, disk full, ...)
+        where = f": {exc.filename}" if exc.filename else ""
+        print(f"sumo-eacc {args.command}: error: {' '.join(str(exc.strerror or exc).split())}{where}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print(f"sumo-eacc {args.command}: interrupted; complete results only were kept", file=sys.stderr)

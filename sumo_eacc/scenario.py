@@ -92,6 +92,8 @@ def _resolve_source(path_or_sumocfg) -> Path:
         toml = p / TOML_NAME
         if toml.is_file():
             return toml.resolve()
+        if toml.exists() or toml.is_symlink():  # a folder or a dangling link: never silently bypass it
+            raise InputError(f"{toml}: not a readable file (a folder or a broken link)")
         cfgs = sorted(p.glob("*.sumocfg"))
         if len(cfgs) == 1:
             return cfgs[0].resolve()
@@ -176,17 +178,33 @@ def _read_sumocfg(cfg: Path) -> tuple[Path, list[Path], list[Path], float | None
             end = float(el.get("value"))
         except (TypeError, ValueError):
             raise InputError(f"{cfg}: <end value=...> is not a number") from None
-    # the net must be XML SUMO can read; check only its root (nets can be large or gzipped)
-    net = nets[0]
-    if not net.name.endswith(".gz"):
-        try:
-            for _, el in ET.iterparse(net, events=("start",)):
-                if el.tag != "net":
+    _check_net(nets[0])
+    return nets[0], routes, adds, end
+
+
+def _check_net(net: Path) -> None:
+    """The net must be well-formed XML with root <net> and at least one lane.
+
+    Checked in full (streaming, also gzipped nets) before SUMO starts: SUMO 1.28 (libsumo and
+    the binary alike) segfaults on a well-formed net without edges/lanes, which would kill the
+    Python process with no message.
+    """
+    import gzip
+
+    lanes = 0
+    try:
+        with (gzip.open(net, "rb") if net.name.endswith(".gz") else open(net, "rb")) as fh:
+            for i, (_, el) in enumerate(ET.iterparse(fh, events=("start",))):
+                if i == 0 and el.tag != "net":
                     raise InputError(f"{net}: not a SUMO network (root element <{el.tag}>)")
-                break
-        except ET.ParseError as exc:
-            raise InputError(f"{net}: malformed network XML: {_one_line(exc)}") from None
-    return net, routes, adds, end
+                if el.tag == "lane":
+                    lanes += 1
+    except ET.ParseError as exc:
+        raise InputError(f"{net}: malformed network XML: {_one_line(exc)}") from None
+    except (OSError, EOFError) as exc:  # unreadable, bad gzip
+        raise InputError(f"{net}: cannot read network: {_one_line(exc)}") from None
+    if lanes == 0:
+        raise InputError(f"{net}: network has no lanes (empty or not a SUMO network)")
 
 
 def _static_vehicles(files: list[Path]) -> dict:

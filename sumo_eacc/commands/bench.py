@@ -75,9 +75,14 @@ def record_observations(start_s: float, steps: int, cache: Path) -> list:
     proc.join()
     if proc.exitcode != 0 or not tmp.exists():
         raise InputError("recording the corridor steps failed (see the messages above)")
+    with open(tmp, "rb") as fh:
+        obs = pickle.load(fh)
+    if len(obs) < steps:  # the bus arrived (or the run ended) before K steps were recorded
+        tmp.unlink()
+        raise InputError(f"only {len(obs)} of {steps} steps recorded from t={start_s:g} s on the corridor; "
+                         "lower --start or --steps")
     os.replace(tmp, cache)
-    with open(cache, "rb") as fh:
-        return pickle.load(fh)[:steps]
+    return obs[:steps]
 
 
 def _machine() -> dict:
@@ -157,8 +162,10 @@ def main(args) -> int:
         tl = float(args.time_limit_ms) if args.time_limit_ms else None
     except ValueError:
         raise InputError("--steps, --start, --horizons and --time-limit-ms must be numbers") from None
-    if steps < 1 or any(not 2 <= h <= 60 for h in horizons) or start < 0:
-        raise InputError("--steps must be >= 1, horizons in [2, 60], --start >= 0")
+    if not (1 <= steps <= 20_000) or not horizons or any(not 2 <= h <= 60 for h in horizons) \
+            or not (0 <= start <= 3000) or (tl is not None and not 0 < tl <= 600_000):
+        raise InputError("--steps must be in [1, 20000], horizons in [2, 60], --start in [0, 3000] s, "
+                         "--time-limit-ms in (0, 600000]")
     formulations = [f for f in str(args.formulations).split(",") if f]
     for f in formulations:
         if f not in ("hmpc", "baseline"):

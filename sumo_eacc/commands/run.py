@@ -161,6 +161,9 @@ def main(args) -> int:
                                            if v["controller"] in ("hmpc", "baseline") else {})
     h = settings.horizon if settings is not None else 0
     out = Path(args.out) if args.out else Path("out") / f"{scenario.name}-{v['controller']}-N{h}"
+    blocker = next((q for q in (out, *out.parents) if q.exists()), None)
+    if blocker is not None and not blocker.is_dir():  # found now, not after the whole simulation
+        raise InputError(f"--out {out}: {blocker} exists and is not a folder")
     prediction = settings.prediction if settings is not None else None
     run_config = {
         "command": "sumo-eacc run " + " ".join(sys.argv[2:]) if len(sys.argv) > 2 else "sumo-eacc run",

@@ -46,8 +46,23 @@ class StopTarget:
 
 def _resolve_solver(settings: MPCSettings) -> tuple[str, str]:
     """(solver name, power form) for the main problem of this formulation."""
+    from ..errors import InputError
+
     switching = settings.formulation == "hmpc"
     name = settings.solver.upper()
+    if name != "DEFAULT":
+        # a solver that is not installed (or cannot solve this problem class) would fail every
+        # step and the run would silently drive on fallbacks: refuse it before anything starts
+        kinds = ("miqp", "miqcqp") if switching else ("convex", "miqp", "miqcqp")
+        usable = sorted({n for k in kinds for n in solvers.installed(k)}
+                        | ({"DAQP"} if not switching and "DAQP" in solvers.cp.installed_solvers() else set()))
+        if name in ("OSQP", "DAQP") and switching:
+            raise InputError(f"solver {name} cannot solve the mixed-integer HMPC problem; use SCIP, GUROBI or DAQP_BNB")
+        if name not in usable:
+            present = (name in solvers.cp.installed_solvers() and name != "GUROBI") or (
+                name == "GUROBI" and solvers._gurobi_usable()) or solvers.custom_solver(name) is not None
+            why = f"cannot solve the {settings.formulation} problem" if present else "is not installed or not usable"
+            raise InputError(f"solver {settings.solver} {why}; usable here: {', '.join(usable)}")
     if name == "DEFAULT":
         if switching:
             fast = solvers.installed("miqp")
@@ -58,9 +73,6 @@ def _resolve_solver(settings: MPCSettings) -> tuple[str, str]:
     if name == "DAQP_BNB":
         return name, "qp"
     if name in ("OSQP", "DAQP"):
-        if switching:
-            from ..errors import InputError
-            raise InputError(f"solver {name} cannot solve the mixed-integer HMPC problem; use SCIP, GUROBI or DAQP_BNB")
         return name, "qp"
     return name, "qcqp"
 

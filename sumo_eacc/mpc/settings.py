@@ -15,6 +15,10 @@ FORMULATIONS = ("hmpc", "baseline")
 PREDICTIONS = ("pmpc", "ftmpc", "constant-accel")
 
 
+def _is_number(value) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
 @dataclass(frozen=True)
 class Weights:
     """Cost weights ζ1..ζ6 of paper eq. 7/8/9 (scaled units, cost in kJ)."""
@@ -30,6 +34,8 @@ class Weights:
     def __post_init__(self):
         for f in dataclasses.fields(self):
             value = getattr(self, f.name)
+            if not _is_number(value):
+                raise InputError(f"weight {f.name} must be a number, got {value!r}")
             if not (value >= 0.0) or value != value or value == float("inf"):
                 raise InputError(f"weight {f.name} must be a finite number >= 0, got {value}")
 
@@ -66,6 +72,18 @@ class MPCSettings:
     max_speed_mps: float = 20.0         # bus top speed cap on top of the speed limits
 
     def __post_init__(self):
+        # types first (values come from TOML [controller] tables): a wrong type is bad input
+        for f in dataclasses.fields(self):
+            value = getattr(self, f.name)
+            kind = str(f.type)
+            if kind == "str" and not isinstance(value, str):
+                raise InputError(f"controller setting {f.name} must be a string, got {value!r}")
+            if kind == "int" and (not isinstance(value, int) or isinstance(value, bool)):
+                raise InputError(f"controller setting {f.name} must be an integer, got {value!r}")
+            if kind.startswith("float") and not (_is_number(value) or (value is None and "None" in kind)):
+                raise InputError(f"controller setting {f.name} must be a number, got {value!r}")
+        if not isinstance(self.weights, Weights):
+            raise InputError(f"controller setting weights must be a table of weights, got {self.weights!r}")
         if self.formulation not in FORMULATIONS:
             raise InputError(f"unknown formulation {self.formulation!r}; choose from {', '.join(FORMULATIONS)}")
         if self.prediction not in PREDICTIONS:
@@ -74,7 +92,7 @@ class MPCSettings:
             raise InputError(f"horizon must be an integer in [2, 60], got {self.horizon!r}")
         if not 0.01 <= self.dt_s <= 2.0:
             raise InputError(f"dt_s must be in [0.01, 2] s, got {self.dt_s}")
-        positive = ("d_min_m", "sensor_range_m", "delta_ft_max_N", "max_brake_decel_mps2",
+        positive = ("d_min_m", "sensor_range_m", "max_speed_mps", "delta_ft_max_N", "max_brake_decel_mps2",
                     "comfort_decel_mps2", "stop_tolerance_m")
         for name in positive:
             value = getattr(self, name)
@@ -98,6 +116,10 @@ class MPCSettings:
     def replace(self, **changes) -> "MPCSettings":
         """A copy with some fields changed (validated again); ``weights`` may be a dict."""
         if isinstance(changes.get("weights"), dict):
+            bad = set(changes["weights"]) - {f.name for f in dataclasses.fields(Weights)}
+            if bad:
+                raise InputError(f"unknown weight(s): {', '.join(sorted(map(str, bad)))} "
+                                 f"(allowed: {', '.join(f.name for f in dataclasses.fields(Weights))})")
             changes["weights"] = dataclasses.replace(self.weights, **changes["weights"])
         unknown = set(changes) - {f.name for f in dataclasses.fields(self)}
         if unknown:
