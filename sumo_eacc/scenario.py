@@ -338,9 +338,11 @@ def load_profile(path: Path):
     for col in ("time_s", "speed_mps"):
         if col not in df.columns:
             raise InputError(f"{path}: speed profile needs a '{col}' column")
-    t = df["time_s"].to_numpy(float)
-    v = df["speed_mps"].to_numpy(float)
-    if len(t) < 2 or not np.all(np.diff(t) > 0) or not np.all(np.isfinite(v)) or (v < 0).any():
+    # non-numeric cells become NaN and are refused below (to_numpy(float) would raise ValueError)
+    t = pd.to_numeric(df["time_s"], errors="coerce").to_numpy(float)
+    v = pd.to_numeric(df["speed_mps"], errors="coerce").to_numpy(float)
+    if (len(t) < 2 or not np.all(np.isfinite(t)) or not np.all(np.diff(t) > 0) or not np.all(np.isfinite(v))
+            or (v < 0).any()):
         raise InputError(f"{path}: speed profile must have increasing time_s and finite speeds >= 0")
     return t, v
 
