@@ -131,11 +131,22 @@ def subprocess_runner(spec: RunSpec, run_dir: Path, procs: dict | None = None) -
                              start_new_session=True)
         if procs is not None:
             procs[spec.name] = p
+        cpu_s = None
         try:
-            rc = p.wait()
+            try:   # wait4: the child's CPU time too (its share of a core on a shared machine)
+                _, status, ru = os.wait4(p.pid, 0)
+                p.returncode = rc = os.waitstatus_to_exitcode(status)
+                cpu_s = ru.ru_utime + ru.ru_stime
+            except (AttributeError, ChildProcessError):
+                rc = p.wait()
         finally:
             if procs is not None:
                 procs.pop(spec.name, None)
+    if cpu_s is not None:
+        try:
+            (run_dir / ".cpu_s").write_text(f"{cpu_s:.3f}\n")
+        except OSError:
+            pass
     err = ""
     if rc != 0:
         try:
@@ -207,8 +218,16 @@ def execute_runs(specs: list[RunSpec], runs_dir: Path, workers: int = 2, runner:
             done_count[0] += 1
             n = done_count[0]
         if rc == 0 and (d / "summary.json").is_file():
+            cpu = None
+            try:
+                cpu = float((d / ".cpu_s").read_text())
+                (d / ".cpu_s").unlink()
+            except (OSError, ValueError):
+                pass
             _atomic_write(d / "spec.json", json.dumps({"key": spec.key(), "purpose": spec.purpose,
-                                                       "wall_s": round(wall, 2)}, indent=2) + "\n")
+                                                       "wall_s": round(wall, 2),
+                                                       "cpu_s": None if cpu is None else round(cpu, 2)},
+                                                      indent=2) + "\n")
             outcomes[spec.name] = RunOutcome(spec, d, "done", wall, summary=read_summary(d))
             s = outcomes[spec.name].summary
             log(f"  [{n}/{len(todo)}] done {spec.name} in {wall:.0f} s: fuel {s.get('fuel_g')} g, "

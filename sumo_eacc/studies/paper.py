@@ -163,7 +163,11 @@ def _run_detail(o: RunOutcome, trace=None) -> dict:
         return d
     d["summary_path"] = str(o.out_dir / "summary.json")
     try:
-        d["wall_s"] = d["wall_s"] or json.loads((o.out_dir / "spec.json").read_text()).get("wall_s")
+        sj = json.loads((o.out_dir / "spec.json").read_text())
+        d["wall_s"] = d["wall_s"] or sj.get("wall_s")
+        d["cpu_s"] = sj.get("cpu_s")
+        if d["cpu_s"] and d["wall_s"]:
+            d["cpu_share"] = d["cpu_s"] / d["wall_s"]
     except (OSError, ValueError):
         pass
     sm = s.get("solve_ms") or {}
@@ -444,19 +448,22 @@ def report_markdown(res: dict) -> str:
     L.append("")
     L.append("## Runs")
     L.append("")
-    L.append("| run | scenario | ctrl | N | pred | until [s] | status | wall [s] | fuel [g] | dist [km] | trip [s] | solve med/p95/max [ms] | fallbacks | coll. | red viol. | missed stops | emerg. brakes |")
-    L.append("|---|---|---|---:|---|---:|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|")
+    L.append("| run | scenario | ctrl | N | pred | until [s] | status | wall [s] | CPU share | fuel [g] | dist [km] | trip [s] | solve med/p95/max [ms] | fallbacks | coll. | red viol. | missed stops | emerg. brakes |")
+    L.append("|---|---|---|---:|---|---:|---|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|")
     for name, r in runs.items():
         sp = r["spec"]
         sm = r.get("solve_ms") or {}
         L.append(f"| `{name}` | {Path(sp['scenario']).name} | {sp['controller']} | {sp['horizon']} | {sp['prediction']} | "
-                 f"{_f(r.get('until_s'), 0)} | {r['status']} | {_f(r.get('wall_s'), 0)} | {_f(r.get('fuel_g'), 1)} | "
+                 f"{_f(r.get('until_s'), 0)} | {r['status']} | {_f(r.get('wall_s'), 0)} | {_f(r.get('cpu_share'), 2)} | "
+                 f"{_f(r.get('fuel_g'), 1)} | "
                  f"{_f(r.get('distance_km'), 3)} | {_f(r.get('trip_time_s'), 1)} | "
                  f"{_f(sm.get('median'), 1)}/{_f(sm.get('p95'), 1)}/{_f(sm.get('max'), 1)} | "
                  f"{_f((r.get('fallbacks') or {}).get('total'))} | {_f(r.get('collisions'))} | {_f(r.get('red_light_violations'))} | "
                  f"{_f(r.get('bus_stops_missed'))} | {_f(r.get('emergency_brakes'))} |")
     L.append("")
-    L.append("Each run folder (`runs/<name>/`) holds `summary.json`, `trace.parquet`, `spec.json` and `run.log`.")
+    L.append("Each run folder (`runs/<name>/`) holds `summary.json`, `trace.parquet`, `spec.json` and `run.log`. "
+             "CPU share = CPU time of the run's process / its wall time (n/a: not measured): below 1 the "
+             "process waited for a core, and its wall-clock solve times are inflated by about 1/share.")
     L.append("")
     L.append("## Figures")
     L.append("")
