@@ -648,6 +648,13 @@ def _use_mass(mass_kg: float) -> None:
     bus_model.load_bus_model = load_bus_model
 
 
+def _cpu_s() -> float:
+    import resource
+
+    ru = resource.getrusage(resource.RUSAGE_SELF)
+    return ru.ru_utime + ru.ru_stime
+
+
 def _child(tmp: Path, final: Path) -> int:
     from argparse import Namespace
 
@@ -689,6 +696,7 @@ def _child(tmp: Path, final: Path) -> int:
         "steps": result.steps, "sim_s": sim_s, "sim_wall_s": result.wall_s,
         "loop_steps_per_s": result.loop_steps_per_s if math.isfinite(result.loop_steps_per_s) else None,
         "process_wall_s": time.perf_counter() - t_start,
+        "cpu_s": _cpu_s(),
         "wall_s": time.time() - float(meta["launched_unix"]), "finished_unix": time.time(),
         "notes": [n.splitlines()[0] for n in result.notes],
     })
