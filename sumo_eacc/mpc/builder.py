@@ -299,11 +299,11 @@ class MPCProblem:
                 viol = c.violation()
             except (ValueError, TypeError):
                 return float("inf")
-            if viol is None:
+            if viol is None or not np.all(np.isfinite(viol)):  # NaN would compare as "no violation"
                 return float("inf")
             worst = max(worst, float(np.max(viol)) if np.size(viol) else 0.0)
         if self.n is not None:
-            if self.n.value is None:
+            if self.n.value is None or not np.all(np.isfinite(self.n.value)):
                 return float("inf")
             worst = max(worst, float(np.max(np.abs(self.n.value - np.round(self.n.value)))))
         return worst
