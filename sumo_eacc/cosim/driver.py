@@ -20,8 +20,9 @@ silently reshape the controller's command by its vType accel/decel limits or Kra
 supervisor** in this module, applied to every command before setSpeed:
 
 1. physics: 0 <= v' and v' >= v - b_e·dt (b_e = the bus's emergencyDecel);
-2. gap: v' <= b·(-dt + sqrt(dt² + 2C/b)), C = gap - 1 m + v_l²/(2 b_l): after this step the bus
-   can still stop behind a leader that brakes at its own emergency deceleration (b = 0.9 b_e);
+2. gap: after this step the bus can still stop within C = gap - 1 m + v_l²/(2 b_l) behind a
+   leader that brakes at its own emergency deceleration (b = 0.9 b_e): v'·dt (Euler) and
+   (v + v')·dt/2 (ballistic) both plus v'²/(2b) + b·dt²/8 must fit in C (``_v_stop``);
 3. red/amber: once a light ahead is non-green and, at some moment of that non-green interval,
    ``spat.could_stop(d, v, COMFORT_DECEL_MPS2)`` held (the amber rule the red-light monitor
    uses), v' is capped so the bus can still stop 0.1 m before the line with b; a bus caught in
@@ -96,6 +97,9 @@ class RunOptions:
     sumo_args: tuple[str, ...] = ()
     record_lead: bool = True
     run_config: dict = field(default_factory=dict)   # extra, for summary["config"]
+    # callables ``hook(sim, t)`` run every step right after ``simulationStep`` and before anything
+    # is read (fault injection in tests: remove / move / add vehicles, change light programs)
+    step_hooks: tuple = ()
 
 
 @dataclass
@@ -125,6 +129,8 @@ class _Bus:
     last_cmd: Command | None = None
     held_since: float | None = None
     steps: int = 0
+    route_len: int = 0            # edges of the route (arrival = on its last edge)
+    route_index: int = 0          # last observed route index
 
 
 @dataclass
@@ -136,6 +142,10 @@ class _Lead:
     odo0: float = 0.0
 
 
+_EVENT_NOTES = (("ev_teleport", "teleported (SUMO teleport or a jump along the route)"),
+                ("ev_cut_in", "a vehicle cut in"), ("ev_leader_vanished", "the leader vanished without arriving"))
+
+
 def _safe_stop(obs, dt: float, status: str = "error") -> Command:
     v = max(0.0, obs.speed_mps - SAFE_STOP_DECEL_MPS2 * dt)
     return Command(speed_mps=v, accel_mps2=(v - obs.speed_mps) / dt, traction_N=0.0,
@@ -143,11 +153,23 @@ def _safe_stop(obs, dt: float, status: str = "error") -> Command:
                    solve_ms=float("nan"), status=status, fallback_level=3)
 
 
-def _v_stop(C: float, b: float, dt: float) -> float:
-    """Largest v' such that v'·dt + v'²/(2b) <= C (travel one step at v', then brake at b)."""
+def _v_stop(C: float, b: float, dt: float, v_now: float = 0.0) -> float:
+    """Largest v' such that the bus, after this step, can still stop within C braking at b.
+
+    The step itself covers v'·dt (Euler update) or (v_now + v')·dt/2 (SUMO's ballistic update,
+    the corridor's setting): both must fit, so a fast bus braking hard is not credited with
+    ending the step at v'. Braking at b in whole steps covers v'²/(2b) plus at most b·dt²/8 in
+    the last, partial step (ballistic: r·dt/2 for the final speed r < b·dt).
+    """
+    C = C - b * dt * dt / 8.0
     if C <= 0:
         return 0.0
-    return b * (-dt + math.sqrt(dt * dt + 2.0 * C / b))
+    euler = b * (-dt + math.sqrt(dt * dt + 2.0 * C / b))
+    rest = C - v_now * dt / 2.0
+    if rest <= 0:
+        return 0.0
+    ballistic = b * (-dt / 2.0 + math.sqrt(dt * dt / 4.0 + 2.0 * rest / b))
+    return min(euler, ballistic)
 
 
 class Supervisor:
@@ -172,7 +194,7 @@ class Supervisor:
         if st.leader_id:
             b_l = self.leader_decel(st.leader_id)
             C = st.leader_gap_m - GAP_MARGIN_M + st.leader_speed_mps ** 2 / (2.0 * b_l)
-            cap = _v_stop(C, self.b, dt)
+            cap = _v_stop(C, self.b, dt, v)
             if v_new > cap + 1e-6:
                 v_new, reason = max(cap, lo), "gap"
         if st.next_tls:
@@ -188,10 +210,62 @@ class Supervisor:
                 if could_stop(st.next_tls_distance_m, v, COMFORT_DECEL_MPS2):
                     self._must_stop = True
                 if self._must_stop:
-                    cap = _v_stop(st.next_tls_distance_m - LINE_MARGIN_M, self.b, dt)
+                    cap = _v_stop(st.next_tls_distance_m - LINE_MARGIN_M, self.b, dt, v)
                     if v_new > cap + 1e-6:
                         v_new, reason = max(cap, lo), reason or "red"
         return v_new, reason
+
+
+class TlsWatch:
+    """Run-time changes of the lights the buses approach (``SimEvents.program_changes``).
+
+    A change is a new program id (``setProgram``), or, for a static (fixed-time) program, a phase
+    that ends before its scheduled switch (``setPhase``) or a switch time that moves within the
+    same phase (``setPhaseDuration``). Actuated programs reschedule by design: only their
+    program id is watched.
+    """
+
+    def __init__(self, sim, dt: float):
+        self.sim = sim
+        self.dt = dt
+        self.watched: set[str] = set()
+        self._last: dict[str, tuple] = {}
+        self._static: dict[tuple[str, str], bool] = {}
+
+    def _is_static(self, tls: str, program: str) -> bool:
+        key = (tls, program)
+        if key not in self._static:
+            static = False
+            try:
+                for lg in self.sim.trafficlight.getAllProgramLogics(tls):
+                    if lg.programID == program:
+                        static = int(lg.type) == 0
+                        break
+            except Exception:  # noqa: BLE001 - an unknown logic is simply not judged
+                pass
+            self._static[key] = static
+        return self._static[key]
+
+    def step(self, now: float) -> frozenset:
+        changed = set()
+        tl = self.sim.trafficlight
+        for tls in self.watched:
+            try:
+                cur = (tl.getProgram(tls), tl.getPhase(tls), float(tl.getNextSwitch(tls)))
+            except Exception:  # noqa: BLE001
+                continue
+            last = self._last.get(tls)
+            self._last[tls] = cur
+            if last is None:
+                continue
+            if cur[0] != last[0]:
+                changed.add(tls)
+            elif self._is_static(tls, cur[0]):
+                if cur[1] != last[1] and now < last[2] - 0.5 * self.dt:
+                    changed.add(tls)          # switched before its scheduled time
+                elif cur[1] == last[1] and abs(cur[2] - last[2]) > 1e-6:
+                    changed.add(tls)          # the switch time of the running phase moved
+        return frozenset(changed)
 
 
 def _leader_decel_fn(sim):
@@ -301,6 +375,9 @@ def run_simulation(scenario: Scenario, controller_factory: Callable[[str], Any],
     spat = make_spat(sim)
     leader_decel = _leader_decel_fn(sim)
     supervisors: dict[str, Supervisor] = {}
+    tls_watch = TlsWatch(sim, dt)
+    leader_at_end: dict[str, bool] = {}     # leaders of the last step: on their last route edge?
+    route_len: dict[str, int] = {}
     ctrl_cfg: dict = {}
     pbar = None
     try:
@@ -352,7 +429,8 @@ def run_simulation(scenario: Scenario, controller_factory: Callable[[str], Any],
             if not passive:
                 V.setSpeedMode(vid, 0)
             decel_e = float(V.getEmergencyDecel(vid))
-            buses[vid] = _Bus(vid, ctrl, obs, BusMonitor(vid), passive, every, d_min, h_s, decel_e)
+            buses[vid] = _Bus(vid, ctrl, obs, BusMonitor(vid), passive, every, d_min, h_s, decel_e,
+                              route_len=len(V.getRoute(vid)))
             supervisors[vid] = Supervisor(decel_e, leader_decel)
             if not ctrl_cfg:
                 ctrl_cfg.update(name=getattr(ctrl, "name", type(ctrl).__name__), horizon=horizon, dt_s=cdt,
@@ -364,11 +442,20 @@ def run_simulation(scenario: Scenario, controller_factory: Callable[[str], Any],
             sim.simulationStep()
             now = float(sim.simulation.getTime())
             steps += 1
+            for hook in opt.step_hooks:
+                hook(sim, now)
             departed = sim.simulation.getDepartedIDList()
             arrived = frozenset(sim.simulation.getArrivedIDList())
             ids = frozenset(V.getIDList())
             cols = tuple((c.collider, c.victim) for c in sim.simulation.getCollisions())
-            ev = SimEvents(now, cols, frozenset(sim.simulation.getStartingTeleportIDList()), arrived, ids)
+            # vehicle.remove reports the vehicle as arrived: a leader "arriving" off its last edge
+            # was removed, and the monitors must see it vanish
+            removed = frozenset(v for v in arrived if leader_at_end.get(v) is False)
+            ev = SimEvents(now, cols, frozenset(sim.simulation.getStartingTeleportIDList()), arrived - removed,
+                           ids, program_changes=tls_watch.step(now))
+            leader_at_end = {}
+            for tls in ev.program_changes:
+                notes.append(f"light {tls}: program/timing changed at run time (t={now:.1f} s)")
             for vid in departed:
                 if vid == scenario.lead_id and lead is None:
                     lead = _Lead(vid, now, lead_profile, odo0=float(V.getDistance(vid)))
@@ -379,9 +466,11 @@ def run_simulation(scenario: Scenario, controller_factory: Callable[[str], Any],
             # vehicles that left
             for vid in list(buses):
                 if vid not in ids:
-                    if vid not in arrived:
+                    # vehicle.remove also reports the bus as "arrived": an arrival off the last
+                    # route edge is a removal
+                    if vid not in arrived or buses[vid].route_index < buses[vid].route_len - 1:
                         rec.mark_last(vid, "ev_vanished", 1)
-                        notes.append(f"{vid} vanished at t={now:.1f} s without arriving")
+                        notes.append(f"{vid} vanished at t={now:.1f} s without arriving (removed)")
                     done.add(vid)
                     del buses[vid]
             # lead replay (speed to reach at the end of the coming step)
@@ -401,6 +490,7 @@ def run_simulation(scenario: Scenario, controller_factory: Callable[[str], Any],
             # controlled buses: observe, decide, supervise, apply, monitor, record
             for vid, b in buses.items():
                 obs, st = b.observer.observe(now)
+                b.route_index = max(b.route_index, int(st.route_index))
                 cmd = b.last_cmd
                 if cmd is None or b.steps % b.every == 0:
                     try:
@@ -438,12 +528,27 @@ def run_simulation(scenario: Scenario, controller_factory: Callable[[str], Any],
                 evs = b.monitor.update(st, ev, safe_gap, reason)
                 if evs["ev_stop_missed"]:
                     _drop_stop(sim, vid, evs["ev_stop_missed"], notes)
+                for key, what in _EVENT_NOTES:
+                    if evs[key]:
+                        notes.append(f"{vid}: {what} at t={now:.1f} s"
+                                     + (f" ({st.leader_id}, gap {st.leader_gap_m:.1f} m)" if key == "ev_cut_in" else ""))
+                        log.info("%s: %s at t=%.1f", vid, what, now)
                 if not b.passive:
                     V.setSpeed(vid, applied)
                     b.monitor.applied(applied)
                 row = _row(st, "bus", b.engine_on, cmd, mode, applied, reason, safe_gap)
                 row.update(evs)
                 rec.add(row)
+                if st.next_tls:
+                    tls_watch.watched.add(st.next_tls)
+                if st.leader_id and st.leader_id not in leader_at_end:
+                    try:
+                        n = route_len.get(st.leader_id)
+                        if n is None:
+                            n = route_len[st.leader_id] = len(V.getRoute(st.leader_id))
+                        leader_at_end[st.leader_id] = V.getRouteIndex(st.leader_id) >= n - 1
+                    except Exception:  # noqa: BLE001 - unknown: treat an arrival as an arrival
+                        pass
                 b.engine_on = True if b.passive else bool(cmd.engine_on)
             t_loop += time.perf_counter() - t0
             if pbar is not None:

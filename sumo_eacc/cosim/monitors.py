@@ -22,8 +22,11 @@ be recomputed from the trace alone):
 * ``ev_emergency_brake`` — the driver's safety supervisor started clamping the command.
 * ``ev_sumo_override`` — SUMO's speed differs from the speed the driver set (e.g. SUMO brakes
   hard into a stop it thinks the bus is about to miss): SUMO never overrides silently.
-* ``ev_teleport``, ``ev_vanished`` (removed without arriving), ``ev_cut_in``,
-  ``ev_leader_vanished`` (the leader left the simulation while within sensor range).
+* ``ev_teleport`` (SUMO's teleport, or a jump along the route the speed cannot explain, e.g.
+  ``vehicle.moveTo``), ``ev_vanished`` (removed without arriving), ``ev_cut_in``,
+  ``ev_leader_vanished`` (the leader left the simulation while within sensor range),
+  ``ev_program_change`` (the bus's next light changed program or timing at run time; the
+  driver's ``TlsWatch`` says which lights changed).
 """
 
 from __future__ import annotations
@@ -45,7 +48,7 @@ except ImportError:  # pragma: no cover - until spat.py's rule lands
 EVENT_COLUMNS = (
     "ev_collision", "ev_red_light", "ev_stop_served", "ev_stop_missed", "ev_stop_at_red",
     "ev_emergency_brake", "ev_sumo_override", "ev_teleport", "ev_vanished", "ev_cut_in",
-    "ev_leader_vanished", "speeding", "gap_margin_m",
+    "ev_leader_vanished", "ev_program_change", "speeding", "gap_margin_m",
 )
 
 STOP_TOL_M = 0.5
@@ -61,12 +64,13 @@ class SimEvents:
     teleports: frozenset = frozenset()
     arrived: frozenset = frozenset()
     vehicle_ids: frozenset = frozenset()
+    program_changes: frozenset = frozenset()   # lights whose program/timing changed this step
 
 
 def empty_events() -> dict:
     return {"ev_collision": 0, "ev_red_light": 0, "ev_stop_served": "", "ev_stop_missed": "",
             "ev_stop_at_red": 0, "ev_emergency_brake": 0, "ev_sumo_override": 0, "ev_teleport": 0,
-            "ev_vanished": 0, "ev_cut_in": 0, "ev_leader_vanished": 0, "speeding": False,
+            "ev_vanished": 0, "ev_cut_in": 0, "ev_leader_vanished": 0, "ev_program_change": 0, "speeding": False,
             "gap_margin_m": float("nan")}
 
 
@@ -96,6 +100,12 @@ class BusMonitor:
         ev["ev_collision"] = len(pairs - self._pairs)
         self._pairs = pairs
         ev["ev_teleport"] = int(v in sim.teleports)
+        # a jump along the route that the speed cannot explain (vehicle.moveTo, TraCI teleport)
+        # (the odometer getDistance counts such a jump; lane changes do not move it)
+        if prev is not None and math.isfinite(st.distance_m) and math.isfinite(prev.distance_m):
+            reach = max(prev.speed_mps, st.speed_mps) * max(st.time_s - prev.time_s, 0.0) + 1.0
+            if abs(st.distance_m - prev.distance_m) > reach:
+                ev["ev_teleport"] = 1
         # SUMO override of the speed set last step
         if self._last_applied is not None and abs(st.speed_mps - self._last_applied) > 0.05:
             ev["ev_sumo_override"] = 1
@@ -152,9 +162,11 @@ class BusMonitor:
             if prev is not None and prev.leader_id and prev.leader_id != st.leader_id \
                     and st.leader_gap_m < prev.leader_gap_m - 3.0:
                 ev["ev_cut_in"] = 1
-        elif prev is not None and prev.leader_id and prev.leader_id not in sim.vehicle_ids \
-                and prev.leader_id not in sim.arrived:
+        # the leader left the simulation without arriving (also when another car is seen behind it)
+        if prev is not None and prev.leader_id and prev.leader_id != st.leader_id \
+                and prev.leader_id not in sim.vehicle_ids and prev.leader_id not in sim.arrived:
             ev["ev_leader_vanished"] = 1
+        ev["ev_program_change"] = int(bool(st.next_tls) and st.next_tls in sim.program_changes)
         ev["speeding"] = bool(st.speed_mps > st.speed_limit_mps + 0.1)
         # supervisor events
         sup = bool(supervisor_reason)

@@ -67,7 +67,7 @@ _STR_COLS = ("vehicle_id", "role", "edge", "leader_id", "mode", "next_tls", "nex
              "stop_id", "supervisor", "solver_status", "ev_stop_served", "ev_stop_missed")
 _INT_COLS = ("gear", "fallback_level", "ev_collision", "ev_red_light", "ev_stop_at_red",
              "ev_emergency_brake", "ev_sumo_override", "ev_teleport", "ev_vanished", "ev_cut_in",
-             "ev_leader_vanished")
+             "ev_leader_vanished", "ev_program_change")
 _BOOL_COLS = ("engine_on", "speeding")
 
 
@@ -146,6 +146,7 @@ def _vehicle_summary(df: pd.DataFrame, dt: float, density: float) -> dict:
         "vanished": int(df["ev_vanished"].sum()),
         "cut_ins": int(df["ev_cut_in"].sum()),
         "leader_vanished": int(df["ev_leader_vanished"].sum()),
+        "program_changes": int(df["ev_program_change"].sum()) if "ev_program_change" in df else 0,
         "fallbacks": {"total": int((levels > 0).sum()), "by_level": by_level},
         "solve_ms": {
             "median": _f(np.median(solve)) if len(solve) else None,
@@ -156,10 +157,16 @@ def _vehicle_summary(df: pd.DataFrame, dt: float, density: float) -> dict:
     return out
 
 
+def _events(s: dict) -> dict:
+    """Simulator events survived by the run, in one place (the same numbers as the flat keys)."""
+    return {"bus_removed": s["vanished"], "teleports": s["teleports"], "leader_lost": s["leader_vanished"],
+            "cut_ins": s["cut_ins"], "program_changes": s["program_changes"]}
+
+
 _SUM_KEYS = ("distance_km", "fuel_g", "fuel_hbefa_g", "engine_off_time_s", "collisions",
              "red_light_violations", "bus_stops_served", "bus_stops_missed", "stops_at_red",
              "emergency_brakes", "sumo_overrides", "speeding_time_s", "teleports", "vanished",
-             "cut_ins", "leader_vanished")
+             "cut_ins", "leader_vanished", "program_changes")
 
 
 def summarize(trace: pd.DataFrame, config: dict, versions: dict | None = None) -> dict:
@@ -196,6 +203,9 @@ def summarize(trace: pd.DataFrame, config: dict, versions: dict | None = None) -
                            "max": _f(solve.max()) if len(solve) else None}
         out["served_stops"] = [s for b in per_bus for s in b["served_stops"]]
         out["missed_stops"] = [s for b in per_bus for s in b["missed_stops"]]
+        out["events"] = _events(out)
+    for b in per_bus:
+        b["events"] = _events(b)
     lead_df = trace[trace["role"] == "lead"]
     if len(lead_df):
         ls = _vehicle_summary(lead_df, dt, density)
