@@ -85,6 +85,20 @@ def record_observations(start_s: float, steps: int, cache: Path) -> list:
     return obs[:steps]
 
 
+def write_json(out: Path, doc: dict) -> None:
+    """The benchmark JSON, atomically (temp file in the same folder + rename; no stray temp)."""
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".tmp", dir=str(out.parent))
+    try:
+        with os.fdopen(fd, "w") as fh:
+            fh.write(json.dumps(doc, indent=2) + "\n")
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, out)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
 def _machine() -> dict:
     cpu = platform.processor() or ""
     try:
@@ -193,11 +207,7 @@ def main(args) -> int:
            "machine": _machine(), "steps": steps, "start_s": start,
            "paper_ms": {"n8": 23, "n15": 71, "n25": 224, "machine": "MATLAB R2020a + Gurobi, i7-7500U"}}
     if args.out:
-        out = Path(args.out)
-        out.parent.mkdir(parents=True, exist_ok=True)
-        tmp = out.with_name(out.name + ".tmp")
-        tmp.write_text(json.dumps(doc, indent=2))
-        os.replace(tmp, out)
+        write_json(Path(args.out), doc)
     if args.json:
         print(json.dumps(doc, indent=2))
     return 0

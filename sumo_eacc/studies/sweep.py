@@ -371,8 +371,12 @@ def _place(tmp: Path, final: Path) -> bool:
 
 def _write_json(p: Path, obj) -> None:
     t = p.with_name(f".{p.name}.{uuid.uuid4().hex[:8]}.tmp")
-    t.write_text(json.dumps(obj, indent=2, allow_nan=False, default=str) + "\n")
-    os.replace(t, p)
+    try:
+        t.write_text(json.dumps(obj, indent=2, allow_nan=False, default=str) + "\n")
+        os.replace(t, p)
+    finally:
+        if t.exists():
+            t.unlink()
 
 
 # ----------------------------------------------------------------------------- one run (parent)
@@ -498,8 +502,12 @@ def _vehicle_elements(root: ET.Element):
 def _write_xml(tree: ET.ElementTree, path: Path) -> None:
     ET.indent(tree)
     tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex[:8]}.tmp")
-    tree.write(tmp, encoding="UTF-8", xml_declaration=True)
-    os.replace(tmp, path)
+    try:
+        tree.write(tmp, encoding="UTF-8", xml_declaration=True)
+        os.replace(tmp, path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
 
 
 def build_variant(scenario, cfg: dict, folder: Path):

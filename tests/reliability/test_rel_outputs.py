@@ -1,0 +1,132 @@
+"""Results are written atomically (temp file in the same folder + rename) everywhere: an interrupt at
+the worst moment (just before the rename) leaves the previous complete file and no stray temp;
+a Ctrl-C'd run leaves the previous complete results (or none) and says so."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pandas as pd
+import pytest
+
+from sumo_eacc.config import NETWORKS_DIR
+
+
+class Interrupted(BaseException):
+    pass
+
+
+@pytest.fixture
+def replace_interrupted(monkeypatch):
+    """``os.replace`` raises (a Ctrl-C just before the rename)."""
+    def boom(*a, **k):
+        raise Interrupted
+    monkeypatch.setattr(os, "replace", boom)
+
+
+def _fig():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots()
+    ax.plot([0, 1], [0, 1])
+    return fig
+
+
+def _writers():
+    from sumo_eacc.commands import bench, engine
+    from sumo_eacc.cosim import record
+    from sumo_eacc.studies import compare, plots, report, sweep
+
+    frame = pd.DataFrame({"run_id": ["a"], "status": ["ok"]})
+    return {
+        # name: (file written, write(folder))
+        "paper/compare text (results.json, report.md)": ("results.json",
+                                                         lambda d: compare._atomic_write(d / "results.json", "{}")),
+        "report markdown": ("report.md", lambda d: report._atomic_text(d / "report.md", "# new")),
+        "report figure": ("fig.png", lambda d: report._atomic_fig(_fig(), d / "fig.png")),
+        "plots figure": ("space_time.png", lambda d: plots._save(_fig(), d / "space_time.png")),
+        "sweep json": ("study.json", lambda d: sweep._write_json(d / "study.json", {"a": 1})),
+        "sweep results table": ("results.parquet", lambda d: sweep.write_results(frame, d)),
+        "bench json": ("bench.json", lambda d: bench.write_json(d / "bench.json", {"results": []})),
+        "engine plot": ("engine.png", lambda d: engine.plot(_model(), d / "engine.png")),
+        "run trace + summary": ("summary.json", lambda d: record.write_results(d, _trace(), {"new": True})),
+    }
+
+
+def _model():
+    from sumo_eacc.bus.model import load_bus_model
+
+    return load_bus_model()
+
+
+def _trace():
+    from sumo_eacc.cosim.record import TRACE_COLUMNS
+
+    return pd.DataFrame({c: [0.0] for c in TRACE_COLUMNS})
+
+
+@pytest.mark.parametrize("name", sorted(_writers()))
+def test_interrupt_before_rename_keeps_the_previous_file(tmp_path, replace_interrupted, name):
+    target, write = _writers()[name]
+    (tmp_path / target).write_bytes(b"OLD")
+    with pytest.raises(Interrupted):
+        write(tmp_path)
+    left = sorted(p.name for p in tmp_path.iterdir())
+    if name == "run trace + summary":
+        # several files: the old summary.json is dropped before the renames (its presence marks
+        # a complete set), so a failed rename leaves the previous set or no complete set at all
+        assert "summary.json" not in left or (tmp_path / target).read_bytes() == b"OLD"
+        assert not [n for n in left if n.endswith(".tmp")], left
+        return
+    assert (tmp_path / target).read_bytes() == b"OLD"
+    assert left == [target], left   # no stray temp
+
+
+@pytest.mark.parametrize("name", sorted(_writers()))
+def test_writers_complete_normally(tmp_path, name):
+    target, write = _writers()[name]
+    write(tmp_path)
+    assert (tmp_path / target).stat().st_size > 0
+    assert not [p for p in tmp_path.iterdir() if p.name.endswith(".tmp") or p.name.startswith(".")]
+
+
+def _sigint_run(out, wait_s: float = 6.0):
+    p = subprocess.Popen([sys.executable, "-m", "sumo_eacc", "run", str(NETWORKS_DIR / "paper_corridor"),
+                          "--controller", "sumo", "--until", "3000", "--out", str(out), "--quiet"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(wait_s)
+    assert p.poll() is None, "the run ended before it could be interrupted"
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=120)
+    return p.returncode, err
+
+
+@pytest.mark.sumo
+def test_sigint_keeps_previous_results_and_says_so(tmp_path):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "summary.json").write_text('{"previous": true}\n')
+    (out / "trace.parquet").write_bytes(b"previous trace")
+    rc, err = _sigint_run(out)
+    assert rc == 130, (rc, err[-2000:])
+    assert "Traceback" not in err and err.strip().splitlines()[-1] == \
+        "sumo-eacc run: interrupted; complete results only were kept"
+    assert json.loads((out / "summary.json").read_text()) == {"previous": True}
+    assert (out / "trace.parquet").read_bytes() == b"previous trace"
+    assert sorted(p.name for p in out.iterdir()) == ["summary.json", "trace.parquet"]
+
+
+@pytest.mark.sumo
+def test_sigint_without_previous_results_leaves_none(tmp_path):
+    out = tmp_path / "fresh"
+    rc, err = _sigint_run(out, wait_s=5.0)
+    assert rc == 130 and "interrupted" in err
+    assert not out.exists() or not any(out.iterdir())
