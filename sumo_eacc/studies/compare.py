@@ -55,6 +55,7 @@ class RunSpec:
     until_s: float | None = None
     seed: int = 42
     purpose: str = ""
+    solver_time_limit_ms: float | None = None
 
     def argv(self, out_dir: Path) -> list[str]:
         a = [sys.executable, "-m", "sumo_eacc", "run", self.scenario, "--controller", self.controller,
@@ -66,6 +67,8 @@ class RunSpec:
                 a += ["--prediction", self.prediction]
             if self.solver is not None:
                 a += ["--solver", self.solver]
+            if self.solver_time_limit_ms is not None:
+                a += ["--solver-time-limit-ms", f"{self.solver_time_limit_ms:g}"]
         if self.until_s is not None:
             a += ["--until", f"{self.until_s:g}"]
         return a
@@ -73,6 +76,8 @@ class RunSpec:
     def key(self) -> dict:
         d = asdict(self)
         d.pop("purpose")
+        if d["solver_time_limit_ms"] is None:   # keys of runs made before this field existed
+            d.pop("solver_time_limit_ms")
         return d
 
 

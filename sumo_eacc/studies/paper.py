@@ -48,10 +48,17 @@ from .compare import RunOutcome, RunSpec, _atomic_write, execute_runs, savings_p
 
 QUICK_UNTIL_S = 200.0
 QUICK_N25_UNTIL_S = 8.0
-FULL_N25_UNTIL_S = 200.0     # N = 25 is ~1 s per step here: the first 200 s of the corridor
+FULL_N25_UNTIL_S = 12.0      # N = 25: 1-12 s per step here (exact B&B): the first 45 steps only
 #: execution order (longest first, so the pool stays busy); the report keeps the table order
-EXEC_ORDER = ("t3_hmpc_n25", "t2_hmpc_n15", "t1_pmpc_n8", "t1_ftmpc_n8", "t2_hmpc_n8", "t2_baseline_n15",
-              "t2_baseline_n8")
+EXEC_ORDER = ("t2_hmpc_n15", "t2_hmpc_n8", "t1_pmpc_n8", "t1_ftmpc_n8", "t2_baseline_n15", "t2_baseline_n8",
+              "t3_hmpc_n25")
+#: Solver time limit per step of the N = 15 HMPC-EACC corridor run (the 200 ms sample time minus
+#: the problem update). Without it the exact B&B took ≈2.5 s per step on average once the bus
+#: drove (2 shared cores): a 6200-step run would take hours. N = 8 runs have no limit; the N = 25
+#: run (Table III) has none either, it is short.
+N15_TIME_LIMIT_MS = 150.0
+#: Table III also compares N = 8/15/25 over the same first seconds of the corridor run
+WINDOW_S = 12.0
 
 PAPER = {
     "table1": {"preceding_distance_km": 2.582, "ftmpc_distance_km": 2.578, "pmpc_distance_km": 2.578,
@@ -107,7 +114,8 @@ def plan_runs(quick: bool = False, solver: str | None = None, until_cap: float |
     for n in (8, 15):
         specs += [RunSpec(f"t2_baseline_n{n}", cor, "baseline", n, "pmpc", None, cap(t2_until), purpose=f"Table II: baseline MPC N={n} on the corridor"),
                   RunSpec(f"t2_hmpc_n{n}", cor, "hmpc", n, "pmpc", solver, cap(t2_until),
-                          purpose=f"Table II: HMPC-EACC N={n} on the corridor")]
+                          purpose=f"Table II: HMPC-EACC N={n} on the corridor",
+                          solver_time_limit_ms=N15_TIME_LIMIT_MS if n == 15 else None)]
     specs.append(RunSpec("t3_hmpc_n25", cor, "hmpc", 25, "pmpc", solver, cap(t3_until),
                          purpose="Table III: HMPC-EACC N=25 computation time"))
     return specs
@@ -192,6 +200,15 @@ def _run_detail(o: RunOutcome, trace=None) -> dict:
         d["solve_ms"]["mean"] = float(sv.mean()) if len(sv) else None
         d["solve_ms"]["steps"] = int(len(sv))
         d["solve_ms"]["over_200ms"] = int((sv > 200.0).sum())
+        stat = bus.loc[bus["solve_ms"].notna(), "solver_status"].astype(str).value_counts()
+        d["solver_status_counts"] = {str(k): int(v) for k, v in stat.items()}
+        d["solve_ms"]["limit_hits"] = int(sum(v for k, v in stat.items() if "limit" in str(k).lower()))
+        w = bus[bus["time_s"] <= WINDOW_S]["solve_ms"].to_numpy(float)
+        w = w[np.isfinite(w)]
+        d["solve_ms_window"] = {"until_s": WINDOW_S, "steps": int(len(w)),
+                                "median": float(np.median(w)) if len(w) else None,
+                                "p95": float(np.percentile(w, 95)) if len(w) else None,
+                                "max": float(w.max()) if len(w) else None}
         d["arrived"] = bool(len(bus)) and float(bus["time_s"].max()) < float(cfg.get("until_s") or math.inf) - 0.3
         from .plots import rms_jerk
 
@@ -250,6 +267,8 @@ def collect(specs: list[RunSpec], outcomes: dict[str, RunOutcome], traces: dict)
         t3[f"n{n}"] = {"run": name, **sm, "solver": r.get("solver"),
                        "fallbacks": (r.get("fallbacks") or {}).get("total")}
     t3["statistic"] = "median of the per-step solve_ms (controller wall time per 0.2 s step)"
+    t3["window"] = {f"n{n}": runs.get(name, {}).get("solve_ms_window")
+                    for n, name in ((8, "t2_hmpc_n8"), (15, "t2_hmpc_n15"), (25, "t3_hmpc_n25"))}
     # Table I runs' solve times, for completeness
     t3["following_n8"] = {k: (runs.get(k, {}).get("solve_ms") or {}) for k in ("t1_ftmpc_n8", "t1_pmpc_n8")}
     # safety over every run
@@ -426,13 +445,27 @@ def report_markdown(res: dict) -> str:
     L.append("")
     L.append("## Table III — computation time per control step")
     L.append("")
-    L.append(f"| N | median [ms] | mean [ms] | p95 [ms] | max [ms] | steps | steps > 200 ms | solver | paper (mean) [ms] |")
-    L.append("|---|---:|---:|---:|---:|---:|---:|---|---:|")
+    L.append(f"| N | run | median [ms] | mean [ms] | p95 [ms] | max [ms] | steps | steps > 200 ms | time limit [ms] | limit hits | solver | paper (mean) [ms] |")
+    L.append("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|")
     for n in (8, 15, 25):
         r = t3.get(f"n{n}", {})
-        L.append(f"| {n} | {_f(r.get('median'), 1)} | {_f(r.get('mean'), 1)} | {_f(r.get('p95'), 1)} | {_f(r.get('max'), 1)} | "
-                 f"{_f(r.get('steps'))} | {_f(r.get('over_200ms'))} | {r.get('solver') or 'n/a'} | {P['table3'][f'n{n}_ms']} |")
+        spec = (runs.get(r.get("run"), {}) or {}).get("spec") or {}
+        L.append(f"| {n} | `{r.get('run')}` | {_f(r.get('median'), 1)} | {_f(r.get('mean'), 1)} | {_f(r.get('p95'), 1)} | "
+                 f"{_f(r.get('max'), 1)} | {_f(r.get('steps'))} | {_f(r.get('over_200ms'))} | "
+                 f"{_f(spec.get('solver_time_limit_ms'), 0) if spec.get('solver_time_limit_ms') else 'none'} | "
+                 f"{_f(r.get('limit_hits'))} | {r.get('solver') or 'n/a'} | {P['table3'][f'n{n}_ms']} |")
     L.append("")
+    win = t3.get("window") or {}
+    if any((win.get(f"n{n}") or {}).get("median") is not None for n in (8, 15, 25)):
+        L.append(f"Same window for every N (the first {_f(WINDOW_S, 0)} s of the corridor run: the bus starts behind "
+                 "the standing lead):")
+        L.append("")
+        L.append("| N | steps | median [ms] | p95 [ms] | max [ms] |")
+        L.append("|---|---:|---:|---:|---:|")
+        for n in (8, 15, 25):
+            w = win.get(f"n{n}") or {}
+            L.append(f"| {n} | {_f(w.get('steps'))} | {_f(w.get('median'), 1)} | {_f(w.get('p95'), 1)} | {_f(w.get('max'), 1)} |")
+        L.append("")
     L.append(f"Ours: Python {m['python']} (CVXPY problem update + solver), {m['cpu_model']}, one controller per "
              f"process, {cfg['workers']} runs in parallel on {m['usable_cpus']} cores shared with other jobs. "
              f"Paper: {P['table3']['machine']} (mean). The sample time is 200 ms: a step is real-time capable if it "
