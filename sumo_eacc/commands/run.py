@@ -32,6 +32,8 @@ def add_arguments(parser):
     grp.add_argument("--buses", default=None, metavar="all", help="'all': control every bus of the line")
     parser.add_argument("--out", default=None, metavar="DIR", help="output folder")
     parser.add_argument("--seed", default="42", metavar="S", help="SUMO random seed (default 42)")
+    parser.add_argument("--mass-kg", default=None, metavar="M",
+                        help="bus test mass in kg for the controller and the fuel model (default 13500)")
     parser.add_argument("--trace-format", default="parquet", help="parquet (default) or csv")
     parser.add_argument("--gui", action="store_true", help="run sumo-gui through TraCI")
     parser.add_argument("--quiet", action="store_true", help="no progress bar, no table")
@@ -82,12 +84,21 @@ def validate(args) -> dict:
                           ("--solver-time-limit-ms", tl)):
             if val is not None:
                 raise InputError(f"{name} has no meaning for the '{ctrl}' peer (SUMO drives the bus)")
+    mass = _number("--mass-kg", getattr(args, "mass_kg", None), float, lo=1000, hi=60_000)
+    bus_params = None
+    if mass is not None:
+        from ..bus.params import BusParams
+
+        bus_params = BusParams().with_mass(mass)
     return dict(controller=ctrl, horizon=horizon, prediction=pred, solver=solver, time_limit_ms=tl,
-                until=until, seed=seed)
+                until=until, seed=seed, bus_params=bus_params)
 
 
-def controller_factory(ctrl: str, horizon, prediction, solver, time_limit_ms, overrides: dict):
-    """A factory ``vehicle_id -> controller`` (MPC settings built and validated once)."""
+def controller_factory(ctrl: str, horizon, prediction, solver, time_limit_ms, overrides: dict, bus_params=None):
+    """A factory ``vehicle_id -> controller`` (MPC settings built and validated once).
+
+    ``bus_params`` (a ``BusParams``) sets the bus the MPC plans with; None = the defaults.
+    """
     if ctrl in ("sumo", "glosa"):
         from ..cosim.peers import make_peer
 
@@ -110,10 +121,13 @@ def controller_factory(ctrl: str, horizon, prediction, solver, time_limit_ms, ov
     cls = getattr(mpc_controller, "MPCController", None)
     if cls is None:  # pragma: no cover - older layout: one class per formulation
         cls = mpc_controller.HMPCController if ctrl == "hmpc" else mpc_controller.BaselineController
-    first = [cls(settings)]  # built now: a bad solver is an input error before SUMO starts
+    from ..bus.model import load_bus_model
+
+    model = load_bus_model(bus_params)
+    first = [cls(settings, bus_model=model)]  # built now: a bad solver is an input error before SUMO starts
 
     def factory(vid):
-        return first.pop() if first else cls(settings)
+        return first.pop() if first else cls(settings, bus_model=model)
     return factory, settings
 
 
@@ -158,7 +172,8 @@ def main(args) -> int:
     scenario = load_scenario(args.scenario, bus=args.bus, buses_all=args.buses == "all")
     factory, settings = controller_factory(v["controller"], v["horizon"], v["prediction"], v["solver"],
                                            v["time_limit_ms"], scenario.controller_overrides
-                                           if v["controller"] in ("hmpc", "baseline") else {})
+                                           if v["controller"] in ("hmpc", "baseline") else {},
+                                           bus_params=v["bus_params"])
     h = settings.horizon if settings is not None else 0
     out = Path(args.out) if args.out else Path("out") / f"{scenario.name}-{v['controller']}-N{h}"
     blocker = next((q for q in (out, *out.parents) if q.exists()), None)
@@ -169,10 +184,11 @@ def main(args) -> int:
         "command": "sumo-eacc run " + " ".join(sys.argv[2:]) if len(sys.argv) > 2 else "sumo-eacc run",
         "controller_name": v["controller"], "horizon": h, "solver_requested": v["solver"],
         "solver_time_limit_ms": v["time_limit_ms"], "settings": settings.to_dict() if settings else None,
+        "mass_kg": v["bus_params"].mass_kg if v["bus_params"] is not None else None,
     }
     opts = RunOptions(until_s=v["until"], seed=v["seed"], prediction=prediction, gui=args.gui,
                       progress=not args.quiet and sys.stderr.isatty(), out_dir=out,
-                      trace_format=args.trace_format, run_config=run_config)
+                      trace_format=args.trace_format, run_config=run_config, bus_params=v["bus_params"])
     result = run_simulation(scenario, factory, opts)
     if not args.quiet:
         for n in result.notes:

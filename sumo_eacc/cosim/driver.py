@@ -96,6 +96,7 @@ class RunOptions:
     trace_format: str = "parquet"         # parquet | csv
     sumo_args: tuple[str, ...] = ()
     record_lead: bool = True
+    bus_params: Any = None                # bus.params.BusParams for the fuel accounting (None: defaults)
     run_config: dict = field(default_factory=dict)   # extra, for summary["config"]
     # callables ``hook(sim, t)`` run every step right after ``simulationStep`` and before anything
     # is read (fault injection in tests: remove / move / add vehicles, change light programs)
@@ -290,13 +291,13 @@ def _sumo_binary(gui: bool) -> str:
     return str(Path(sumo.SUMO_HOME) / "bin" / name)
 
 
-def _fuel_columns(df: pd.DataFrame, notes: list[str]) -> tuple[pd.DataFrame, float | None, str | None]:
+def _fuel_columns(df: pd.DataFrame, notes: list[str], bus_params=None) -> tuple[pd.DataFrame, float | None, str | None]:
     """Engine-model fuel/traction/brake/gear per row (same core as ``bus.fuel.step_fuel``)."""
     try:
         from ..bus import fuel as busfuel
         from ..bus.model import load_bus_model
 
-        model = load_bus_model()
+        model = load_bus_model(bus_params)
     except Exception as exc:  # noqa: BLE001 - a missing model must not lose the run
         notes.append(f"bus engine model unavailable ({exc}); fuel_g_s is NaN")
         return df, None, None
@@ -576,7 +577,7 @@ def run_simulation(scenario: Scenario, controller_factory: Callable[[str], Any],
             pass
 
     trace = rec.frame()
-    trace, density, ref_map = _fuel_columns(trace, notes)
+    trace, density, ref_map = _fuel_columns(trace, notes, opt.bus_params)
     config = {
         "scenario": scenario.to_dict(),
         "controller": ctrl_cfg,

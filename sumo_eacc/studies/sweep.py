@@ -28,9 +28,9 @@ applied by writing a *variant* of the scenario into ``DIR/variants/<run_id>/``: 
 sumocfg that points at the original files, plus modified copies of only the files that change
 (bus route file with new stop durations, an additional file with every tlLogic re-loaded as
 program ``sweep_shift`` with shifted offset, ``<scale>`` for the demand with the buses and the
-lead exempted through their vType ``scale``). ``mass_kg`` has no driver option yet: the run
-process makes its ``load_bus_model()`` default to that mass (controller and fuel accounting; the
-process runs only this one simulation), see docs/studies.md.
+lead exempted through their vType ``scale``). ``mass_kg`` goes to the run as
+``BusParams(mass_kg=…)``: the MPC plans with it and the fuel accounting uses it (``sumo-eacc run
+--mass-kg``, ``RunOptions.bus_params``).
 """
 
 from __future__ import annotations
@@ -643,19 +643,6 @@ def build_variant(scenario, cfg: dict, folder: Path):
     return variant, notes
 
 
-def _use_mass(mass_kg: float) -> None:
-    """This process only: ``load_bus_model()`` without params builds the bus with ``mass_kg``."""
-    from ..bus import model as bus_model
-    from ..bus.params import BusParams
-
-    params = BusParams().with_mass(float(mass_kg))
-    original = bus_model.load_bus_model
-
-    def load_bus_model(params_=None, aero_kind="fitted"):
-        return original(params_ or params, aero_kind)
-    bus_model.load_bus_model = load_bus_model
-
-
 def _cpu_s() -> float:
     import resource
 
@@ -677,17 +664,16 @@ def _child(tmp: Path, final: Path) -> int:
     args = Namespace(controller=ctrl, horizon=cfg["horizon"], prediction=cfg["prediction"],
                      solver=cfg["solver"], solver_time_limit_ms=cfg["solver_time_limit_ms"],
                      until=cfg["until_s"], seed=cfg["seed"], trace_format="parquet",
-                     buses="all" if cfg["buses"] == "all" else None)
+                     buses="all" if cfg["buses"] == "all" else None, mass_kg=cfg["mass_kg"])
     v = run_cmd.validate(args)
-    if cfg["mass_kg"] is not None:
-        _use_mass(cfg["mass_kg"])
     bus = cfg["buses"] if cfg["buses"] not in (None, "all") else None
     scenario = load_scenario(meta["scenario_path"], bus=bus, buses_all=cfg["buses"] == "all")
     # SUMO input variants live beside the runs (stable paths in summary.json), one folder per run
     scenario, notes = build_variant(scenario, cfg, final.parent.parent / "variants" / meta["run_id"])
     factory, settings = run_cmd.controller_factory(
         v["controller"], v["horizon"], v["prediction"], v["solver"], v["time_limit_ms"],
-        scenario.controller_overrides if v["controller"] in ("hmpc", "baseline") else {})
+        scenario.controller_overrides if v["controller"] in ("hmpc", "baseline") else {},
+        bus_params=v["bus_params"])
     run_config = {
         "command": f"sumo-eacc sweep (run {meta['run_id']})", "controller_name": v["controller"],
         "horizon": settings.horizon if settings is not None else 0, "solver_requested": v["solver"],
@@ -697,7 +683,8 @@ def _child(tmp: Path, final: Path) -> int:
     }
     opts = RunOptions(until_s=v["until"], seed=v["seed"] if v["seed"] is not None else 42,
                       prediction=settings.prediction if settings is not None else None,
-                      progress=False, out_dir=tmp, trace_format="parquet", run_config=run_config)
+                      progress=False, out_dir=tmp, trace_format="parquet", run_config=run_config,
+                      bus_params=v["bus_params"])
     result = run_simulation(scenario, factory, opts)
     sim_s = float(result.trace["time_s"].max()) if len(result.trace) else 0.0
     meta.update({
