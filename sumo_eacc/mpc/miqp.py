@@ -151,21 +151,22 @@ class Reduced:
     bu: np.ndarray  # simple bounds (nz) then general rows
     bl: np.ndarray
     bin_pos: np.ndarray  # positions of the binaries in z
-    T: np.ndarray
+    T: sp.csr_matrix  # x = T y + t0
     t0: np.ndarray
     keep: np.ndarray  # positions in y of z
     slack_fill: list  # (pos in y, coefficients row over y, lower, upper, lb) for dropped slacks
     infeasible: bool = False
+    rel: "Relaxation | None" = None  # tighter node relaxation (None: nodes use this problem)
     reg: dict = field(default_factory=dict)
 
     def to_x(self, z):
         y = np.zeros(self.T.shape[1])
-        y[self.keep] = z
+        y[self.keep] = z[: self.keep.size]
         for j, rows, lo, hi, lbj in self.slack_fill:
             aj = rows[:, j]
             y[j] = 0.0
             y[j] = _fill_value(rows @ y, aj, lo, hi, lbj)
-        return self.T @ y + self.t0
+        return np.asarray(self.T @ y).ravel() + self.t0
 
     def value(self, z):
         """Regularized reduced objective (used for bounds inside the B&B)."""
@@ -173,17 +174,236 @@ class Reduced:
 
 
 def _fill_value(rest, aj, lo, hi, lbj):
-    """Smallest (or, for a slack unbounded below, largest) y_j with lo <= rest + aj y_j <= hi."""
-    cands = []
-    up = aj > 0
-    # rows relaxed by increasing y_j (sign +): aj>0 rows need lo bound, aj<0 rows need hi bound
-    for r, a, l, h in zip(rest, aj, lo, hi):
-        if a > 0 and l > -INF:
-            cands.append((l - r) / a)
-        elif a < 0 and h < INF:
-            cands.append((h - r) / a)
-    v = max(cands) if cands else -np.inf
-    return max(v, lbj) if np.isfinite(lbj) else (v if np.isfinite(v) else 0.0)
+    """Smallest y_j >= lbj with lo <= rest + aj y_j <= hi on the rows it relaxes (zero cost)."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        c1 = np.where((aj > 0) & (lo > -INF), (lo - rest) / aj, -np.inf)
+        c2 = np.where((aj < 0) & (hi < INF), (hi - rest) / aj, -np.inf)
+    v = max(c1.max(initial=-np.inf), c2.max(initial=-np.inf))
+    if np.isfinite(lbj):
+        return max(v, lbj)
+    return v if np.isfinite(v) else 0.0
+
+
+@dataclass
+class Relaxation:
+    """Node relaxation over [z, extra variables]: a lower bound, exact at 0/1 points."""
+
+    H: np.ndarray
+    f: np.ndarray
+    c: float
+    vv: float
+    A: np.ndarray
+    bu: np.ndarray
+    bl: np.ndarray
+    bin_pos: np.ndarray
+
+    def value(self, z):
+        return float(0.5 * z @ (self.H @ z) + self.f @ z + self.c)
+
+
+def _regularize(H, f, bpz, flat, rho, delta, scale):
+    """rho (n^2 - n) on binaries (exact at 0/1), delta on flat directions; returns H, f, vv."""
+    H[bpz, bpz] += 2 * rho
+    f[bpz] -= rho
+    H[flat, flat] += delta
+    try:
+        L = np.linalg.cholesky(H)
+        ok = np.min(np.diag(L)) ** 2 > 1e-12 * scale
+    except np.linalg.LinAlgError:
+        ok = False
+    if not ok:
+        cz = np.setdiff1d(np.arange(H.shape[0]), bpz)
+        H[cz, cz] += delta
+        L = np.linalg.cholesky(H)
+    w = sla.solve_triangular(L, f, lower=True, check_finite=False)
+    return H, f, 0.5 * float(w @ w)
+
+
+def _perspective_terms(qp: QPData, tol=1e-12):
+    """Separable squares 1/2 P_ii x_i^2 whose x_i vanishes with a binary (semicontinuous).
+
+    x_j is "on/off with n_b" when rows x_j - u n_b <= 0 and -x_j + l n_b <= 0 (or the bound
+    x_j >= 0) exist; an auxiliary x_i = sum a_j x_j (equality with zero right-hand side) of
+    such x_j with the same n_b is too. Returns (i, b, lo, hi) arrays (x-space; range of x_i
+    when on) or None.
+    """
+    n = qp.n
+    isbin = np.zeros(n, bool)
+    isbin[qp.bin_idx] = True
+    P = qp.P.tocsr()
+    rn = np.diff(P.indptr)
+    diag = P.diagonal()
+    one = np.flatnonzero(rn == 1)
+    D = one[(P.indices[P.indptr[one]] == one) & (diag[one] > 0)]
+    if D.size == 0:
+        return None
+    G = qp.G.tocsr()
+    gn = np.diff(G.indptr)
+    rows2 = np.flatnonzero((gn == 2) & (np.abs(qp.h) <= tol))
+    if rows2.size == 0:
+        return None
+    st = G.indptr[rows2]
+    c1, c2 = G.indices[st], G.indices[st + 1]
+    v1, v2 = G.data[st], G.data[st + 1]
+    b1, b2 = isbin[c1], isbin[c2]
+    okr = b1 ^ b2
+    j = np.where(b2, c1, c2)[okr]
+    b = np.where(b2, c2, c1)[okr]
+    gj = np.where(b2, v1, v2)[okr]
+    gb = np.where(b2, v2, v1)[okr]
+    ratio = -gb / gj  # x_j <= ratio n_b (gj > 0) or x_j >= ratio n_b (gj < 0)
+    upper = np.full(n, np.inf)
+    lower = np.full(n, -np.inf)
+    ub_of = -np.ones(n, int)
+    lb_of = -np.ones(n, int)
+    for jj, bb, g, r in zip(j, b, gj, ratio):
+        if g > 0 and r >= 0:
+            if ub_of[jj] in (-1, bb):
+                ub_of[jj] = bb
+                upper[jj] = min(upper[jj], r)
+        elif g < 0:
+            if lb_of[jj] in (-1, bb):
+                lb_of[jj] = bb
+                lower[jj] = max(lower[jj], r)
+    onoff = -np.ones(n, int)
+    lo = np.full(n, np.nan)
+    hi = np.full(n, np.nan)
+    for jj in np.flatnonzero(ub_of >= 0):
+        bb = ub_of[jj]
+        if lb_of[jj] == bb or (lb_of[jj] == -1 and qp.lb[jj] >= 0):
+            onoff[jj] = bb
+            lo[jj] = max(lower[jj] if lb_of[jj] == bb else -np.inf, qp.lb[jj])
+            hi[jj] = min(upper[jj], qp.ub[jj])
+    # auxiliaries defined by equalities
+    A = qp.Aeq.tocsr()
+    AC = A.tocsc()
+    for i in D:
+        if onoff[i] >= 0:
+            continue
+        for r in AC.indices[AC.indptr[i]:AC.indptr[i + 1]]:
+            if abs(qp.beq[r]) > tol:
+                continue
+            cols = A.indices[A.indptr[r]:A.indptr[r + 1]]
+            vals = A.data[A.indptr[r]:A.indptr[r + 1]]
+            ai = vals[cols == i][0]
+            others = cols != i
+            oc, ov = cols[others], -vals[others] / ai
+            if oc.size == 0 or np.any(onoff[oc] < 0) or np.unique(onoff[oc]).size != 1:
+                continue
+            onoff[i] = onoff[oc[0]]
+            lo[i] = np.sum(np.where(ov > 0, ov * lo[oc], ov * hi[oc]))
+            hi[i] = np.sum(np.where(ov > 0, ov * hi[oc], ov * lo[oc]))
+            break
+    sel = D[(onoff[D] >= 0)]
+    sel = sel[np.isfinite(lo[sel]) & np.isfinite(hi[sel])]
+    if sel.size == 0:
+        return None
+    return sel, onoff[sel], lo[sel], hi[sel], diag[sel]
+
+
+def _perspective_relaxation(terms, qp, T, t0, kp, posz, bin_pos_y, H, f, A, gu, gl, lb, ub, flat,
+                            n_cuts, theta):
+    """Replace 1/2 P_ii x_i^2 by 1/2 P_ii (theta x_i^2 + (1 - theta) s_i tau_i) with
+    s_i tau_i >= 2 r x_i - r^2 n_b for cut ratios r: tangents of the perspective x_i^2 / n_b.
+    """
+    idx, bidx, lo, hi, pii = terms
+    nz = H.shape[0]
+    ybin = -np.ones(qp.n, int)
+    ybin[qp.bin_idx] = bin_pos_y
+    Ti = T[idx]
+    # the term must be homogeneous in z (no offset, no dropped column)
+    zneg = (posz[Ti.indices] < 0).astype(float)
+    rowof = np.repeat(np.arange(idx.size), np.diff(Ti.indptr))
+    good = (np.abs(t0[idx]) <= 1e-12 * (1 + np.abs(hi))) & (
+        np.bincount(rowof, weights=zneg, minlength=idx.size) == 0)
+    mag = 0.5 * pii * np.maximum(lo ** 2, hi ** 2)
+    good &= mag > 1e-3 * max(1e-300, mag.max())  # negligible squares keep their plain form
+    sel = np.flatnonzero(good)
+    if sel.size == 0:
+        return H, f, A, gu, gl, lb, ub, flat, 0
+    Tz = T[idx[sel]][:, kp].toarray()
+    bz = posz[ybin[bidx[sel]]]
+    k = sel.size
+    p = pii[sel]
+    sig = np.maximum(np.maximum(lo[sel] ** 2, hi[sel] ** 2), 1e-12)
+    H = H - (1 - theta) * (Tz.T * p) @ Tz
+    H = 0.5 * (H + H.T)
+    Hn = np.zeros((nz + k, nz + k))
+    Hn[:nz, :nz] = H
+    fn = np.concatenate([f, 0.5 * (1 - theta) * p * sig])
+    rows = []
+    for t in range(k):
+        rs = np.linspace(lo[sel][t], hi[sel][t], n_cuts)
+        for r in rs:
+            if r == 0.0:
+                continue
+            row = np.zeros(nz + k)
+            row[:nz] = 2 * r * Tz[t]
+            row[bz[t]] -= r * r
+            row[nz + t] = -sig[t]
+            rows.append(row / max(1.0, np.abs(row).max()))
+    R = np.array(rows).reshape(-1, nz + k)
+    An = np.vstack([np.hstack([A, np.zeros((A.shape[0], k))]), R])
+    gu = np.concatenate([gu, np.zeros(R.shape[0])])
+    gl = np.concatenate([gl, np.full(R.shape[0], -INF)])
+    lb = np.concatenate([lb, np.zeros(k)])
+    ub = np.concatenate([ub, np.full(k, INF)])
+    dn = np.diag(Hn)[:nz]
+    pos = dn[dn > 1e-12]
+    sc = float(np.median(pos)) if pos.size else 1.0
+    flat = np.concatenate([flat | (dn <= 1e-10 * sc), np.ones(k, bool)])
+    return Hn, fn, An, gu, gl, lb, ub, flat, k
+
+
+def _binary_envelope(H, f, A, gu, gl, lb, ub, flat, bp, scale):
+    """Replace the quadratic terms among binaries by their convex envelope (exact at 0/1).
+
+    Applies when the binaries have no Hessian coupling to continuous variables. Diagonal
+    terms h n^2 -> h n (n^2 = n); each pair term c n_i n_j gets a variable u in [0, 1] with
+    cost c u and rows u <= n_i, u <= n_j (c < 0: u = min) or u >= n_i + n_j - 1 (c > 0:
+    u = max(0, n_i + n_j - 1)). For the switching cost zeta (n_k - n_{k-1})^2 this gives
+    zeta |n_k - n_{k-1}|, its convex envelope, instead of the much weaker square.
+    """
+    nz = H.shape[0]
+    cont = np.setdiff1d(np.arange(nz), bp)
+    tol = 1e-12 * max(1.0, scale)
+    if cont.size and np.abs(H[np.ix_(bp, cont)]).max(initial=0.0) > tol:
+        return H, f, A, gu, gl, lb, ub, flat, 0
+    Hbb = H[np.ix_(bp, bp)].copy()
+    if np.abs(Hbb).max(initial=0.0) <= tol:
+        return H, f, A, gu, gl, lb, ub, flat, 0
+    f = f.copy()
+    f[bp] += 0.5 * np.diag(Hbb)
+    iu, ju = np.triu_indices(bp.size, 1)
+    cval = Hbb[iu, ju]
+    sel = np.abs(cval) > tol
+    iu, ju, cval = iu[sel], ju[sel], cval[sel]
+    k = cval.size
+    H = H.copy()
+    H[np.ix_(bp, bp)] = 0.0
+    Hn = np.zeros((nz + k, nz + k))
+    Hn[:nz, :nz] = H
+    fn = np.concatenate([f, cval])
+    rows, ru, rl = [], [], []
+    for t, (i, j, c) in enumerate(zip(bp[iu], bp[ju], cval)):
+        if c < 0:
+            for q in (i, j):  # u - n_q <= 0
+                r = np.zeros(nz + k)
+                r[nz + t] = 1.0
+                r[q] = -1.0
+                rows.append(r), ru.append(0.0), rl.append(-INF)
+        else:  # n_i + n_j - u <= 1
+            r = np.zeros(nz + k)
+            r[i] = r[j] = 1.0
+            r[nz + t] = -1.0
+            rows.append(r), ru.append(1.0), rl.append(-INF)
+    An = np.vstack([np.hstack([A, np.zeros((A.shape[0], k))]), np.array(rows).reshape(-1, nz + k)])
+    gu = np.concatenate([gu, ru])
+    gl = np.concatenate([gl, rl])
+    lb = np.concatenate([lb, np.zeros(k)])
+    ub = np.concatenate([ub, np.ones(k)])
+    flat = np.concatenate([flat, np.ones(k, bool)])
+    return Hn, fn, An, gu, gl, lb, ub, flat, k
 
 
 class Reducer:
@@ -195,10 +415,16 @@ class Reducer:
     Per solve only numeric work is done (sparse LU of the basis).
     """
 
-    def __init__(self, rho_rel=1e-3, delta_rel=1e-8):
+    def __init__(self, rho_rel=1e-3, delta_rel=1e-8, binary_envelope=True, perspective=True,
+                 persp_cuts=6, persp_theta=0.0):
+        self.binary_envelope = binary_envelope
+        self.perspective = perspective
+        self.persp_cuts = persp_cuts
+        self.persp_theta = persp_theta
         self.rho_rel = rho_rel
         self.delta_rel = delta_rel
         self._key = None
+        self._presolve_cache = {}
 
     # pivots ----------------------------------------------------------------
     def _choose_pivots(self, qp: QPData):
@@ -248,8 +474,8 @@ class Reducer:
         # the basis is kept while it stays numerically sound (checked at every reduce)
         return (qp.n, qp.Aeq.shape, tuple(qp.bin_idx.tolist()))
 
-    def reduce(self, qp: QPData, _retry=True) -> Reduced:
-        _tm = [time.perf_counter()]
+    def reduce(self, qp: QPData, _retry=True, relax=True) -> Reduced:
+        tm = [time.perf_counter()]
         key = self._pattern_key(qp)
         if key != self._key:
             self._choose_pivots(qp)
@@ -258,68 +484,72 @@ class Reducer:
         B, Nn = self.basic, self.nonbasic
         ny = Nn.size
         A = qp.Aeq.tocsr()
-        T = np.zeros((n, ny))
-        T[Nn, np.arange(ny)] = 1.0
         t0 = np.zeros(n)
         if B.size:
             Ar = A[self.rows]
             AB = Ar[:, B].tocsc()
-            AN = Ar[:, Nn].toarray()
+            rhs = np.column_stack([qp.beq[self.rows], Ar[:, Nn].toarray()])
             try:
-                lu = spla.splu(AB)
-                rhs = np.column_stack([qp.beq[self.rows], AN])
-                sol = lu.solve(rhs)
-                ok = np.all(np.isfinite(sol)) and np.abs(sol).max() < 1e10
+                sol = spla.splu(AB).solve(rhs)
+                ok = bool(np.all(np.isfinite(sol)) and np.abs(sol).max() < 1e10)
             except RuntimeError:
                 ok = False
             if not ok:
                 if _retry:
-                    self._key = None
                     self._choose_pivots(qp)
-                    self._key = key
-                    return self.reduce(qp, _retry=False)
+                    return self.reduce(qp, _retry=False, relax=relax)
                 raise np.linalg.LinAlgError("singular equality basis")
             t0[B] = sol[:, 0]
-            T[B] = -sol[:, 1:]
-        _tm.append(time.perf_counter())
+            TB = sol[:, 1:]
+            TB[np.abs(TB) < 1e-14 * max(1.0, np.abs(TB).max())] = 0.0
+            stack = sp.vstack([sp.identity(ny, format="csr"), sp.csr_matrix(-TB)], format="csr")
+            T = stack[self._inv_order(n)]
+        else:
+            T = sp.identity(n, format="csr")
+        tm.append(time.perf_counter())
         # objective over y
         P = qp.P.tocsr()
-        Q = np.flatnonzero(np.diff(P.indptr) > 0)
-        TQ = T[Q]
-        PQ = P[Q][:, Q]
-        PTQ = PQ @ TQ
-        H = TQ.T @ PTQ
+        H = (T.T @ (P @ T)).toarray()
         H = 0.5 * (H + H.T)
         Pt0 = P @ t0
-        f = T.T @ (Pt0 + qp.q)
+        f = np.asarray(T.T @ (Pt0 + qp.q)).ravel()
         c = float(0.5 * t0 @ Pt0 + qp.q @ t0 + qp.offset)
-        _tm.append(time.perf_counter())
+        tm.append(time.perf_counter())
         # constraints over y: G x <= h, dependent equalities, bounds of the basic variables
-        rows_A, rows_u, rows_l = [], [], []
+        blocks, rows_u, rows_l = [], [], []
         if qp.h.size:
-            rows_A.append(np.asarray(qp.G @ T))
+            blocks.append(qp.G @ T)
             rows_u.append(qp.h - qp.G @ t0)
             rows_l.append(np.full(qp.h.size, -INF))
         if self.other_rows.size:
             Ao = A[self.other_rows]
-            rows_A.append(np.asarray(Ao @ T))
+            blocks.append(Ao @ T)
             r = qp.beq[self.other_rows] - Ao @ t0
             rows_u.append(r)
             rows_l.append(r.copy())
         if B.size:
             lbB, ubB = qp.lb[B], qp.ub[B]
-            fin = np.isfinite(lbB) | np.isfinite(ubB)
-            if fin.any():
-                rows_A.append(T[B[fin]])
-                rows_u.append(np.where(np.isfinite(ubB[fin]), ubB[fin] - t0[B[fin]], INF))
-                rows_l.append(np.where(np.isfinite(lbB[fin]), lbB[fin] - t0[B[fin]], -INF))
-        if rows_A:
-            GA = np.vstack(rows_A)
+            fin = np.flatnonzero(np.isfinite(lbB) | np.isfinite(ubB))
+            if fin.size:
+                blocks.append(T[B[fin]])
+                bf = B[fin]
+                rows_u.append(np.where(np.isfinite(ubB[fin]), qp.ub[bf] - t0[bf], INF))
+                rows_l.append(np.where(np.isfinite(lbB[fin]), qp.lb[bf] - t0[bf], -INF))
+        if blocks:
+            GA = sp.vstack(blocks, format="csr")
             gu = np.minimum(np.concatenate(rows_u), INF)
             gl = np.maximum(np.concatenate(rows_l), -INF)
         else:
-            GA = np.zeros((0, ny))
+            GA = sp.csr_matrix((0, ny))
             gu = gl = np.zeros(0)
+        # drop numerical noise (cancellations) relative to each row
+        if GA.nnz:
+            rmax = np.maximum.reduceat(np.abs(GA.data), GA.indptr[:-1]) if GA.nnz else None
+            rmax = np.where(np.diff(GA.indptr) > 0, rmax, 0.0)
+            rowof = np.repeat(np.arange(GA.shape[0]), np.diff(GA.indptr))
+            GA.data[np.abs(GA.data) <= 1e-13 * rmax[rowof]] = 0.0
+            GA.eliminate_zeros()
+        tm.append(time.perf_counter())
         lbY = np.where(np.isfinite(qp.lb[Nn]), qp.lb[Nn], -INF)
         ubY = np.where(np.isfinite(qp.ub[Nn]), qp.ub[Nn], INF)
         bp = self.bin_pos_y
@@ -331,90 +561,128 @@ class Reducer:
         isb = np.zeros(ny, bool)
         isb[bp] = True
         flat = (~isb) & (d <= 1e-10 * scale)
-        _tm.append(time.perf_counter())
         # presolve: a flat variable without cost whose rows all relax in one direction is a
-        # free slack: drop it with its rows, fill it in afterwards
-        fill = []
-        drop_rows = np.zeros(GA.shape[0], bool)
+        # free slack: drop it with its rows, fill it in afterwards (plan cached per pattern)
+        m = GA.shape[0]
+        cand = flat & (np.abs(f) <= 1e-14 * max(1.0, scale)) & (ubY >= INF)
+        pkey = (cand.tobytes(), (gu >= INF).tobytes(), (gl <= -INF).tobytes(), m,
+                hash(GA.indices.tobytes()), hash(GA.indptr.tobytes()))
+        plan = self._presolve_cache.get(pkey)
+        if plan is None:
+            plan = self._presolve_plan(GA, gu, gl, cand)
+            if len(self._presolve_cache) > 64:
+                self._presolve_cache.clear()
+            self._presolve_cache[pkey] = plan
+        drop_cols, drop_rows_idx, col_rows = plan
+        drop_rows = np.zeros(m, bool)
+        drop_rows[drop_rows_idx] = True
         keep = np.ones(ny, bool)
-        nz = np.abs(GA) > 1e-14
-        for j in np.flatnonzero(flat & (np.abs(f) <= 1e-14 * max(1.0, scale)) & (ubY >= INF)):
-            rj = nz[:, j] & ~drop_rows
-            aj = GA[rj, j]
-            relaxable = np.all(np.where(aj > 0, gu[rj] >= INF, gl[rj] <= -INF))
-            if not relaxable:
-                continue
-            if np.any(nz[rj][:, ~keep]):
-                continue  # shares a row with an already dropped slack
-            idx = np.flatnonzero(rj)
-            fill.append((j, GA[idx].copy(), gl[idx].copy(), gu[idx].copy(), lbY[j]))
-            drop_rows[idx] = True
-            keep[j] = False
-        _tm.append(time.perf_counter())
-        # empty rows
-        nrm = np.abs(GA).max(axis=1) if GA.size else np.zeros(GA.shape[0])
+        keep[drop_cols] = False
+        fill = []
+        if drop_cols.size:
+            R = GA[drop_rows_idx].toarray()
+            for j, (lo_i, hi_i) in zip(drop_cols, col_rows):
+                ridx = drop_rows_idx[lo_i:hi_i]
+                fill.append((j, R[lo_i:hi_i], gl[ridx].copy(), gu[ridx].copy(), lbY[j]))
+        tm.append(time.perf_counter())
+        # empty rows and rows on a single variable (-> simple bounds, cheap in DAQP)
+        rnnz = np.diff(GA.indptr)
         infeasible = False
-        empty = (nrm < 1e-12) & ~drop_rows
+        empty = (rnnz == 0) & ~drop_rows
         if empty.any() and (np.any(gu[empty] < -1e-7) or np.any(gl[empty] > 1e-7)):
             infeasible = True
-        rk = ~(empty | drop_rows)
-        kp = np.flatnonzero(keep)
-        GA = GA[np.ix_(rk, kp)]
-        nrm = nrm[rk]
-        gu, gl = gu[rk], gl[rk]
-        lbK, ubK = lbY[kp].copy(), ubY[kp].copy()
-        _tm.append(time.perf_counter())
-        # rows on a single variable become simple bounds (cheap in DAQP)
-        nzk = np.abs(GA) > 1e-14 * nrm[:, None]
-        single = np.flatnonzero(nzk.sum(axis=1) == 1)
+        lbK, ubK = lbY.copy(), ubY.copy()
+        single = np.flatnonzero((rnnz == 1) & ~drop_rows)
         if single.size:
-            col = np.argmax(nzk[single], axis=1)
-            a = GA[single, col]
+            col = GA.indices[GA.indptr[single]]
+            a = GA.data[GA.indptr[single]]
             u = np.where(gu[single] >= INF, np.inf, gu[single]) / a
-            l = np.where(gl[single] <= -INF, -np.inf, gl[single]) / a
-            hi_b = np.where(a > 0, u, l)
-            lo_b = np.where(a > 0, l, u)
-            np.minimum.at(ubK, col, np.minimum(hi_b, INF))
-            np.maximum.at(lbK, col, np.maximum(lo_b, -INF))
-            rest = np.ones(GA.shape[0], bool)
-            rest[single] = False
-            GA, nrm, gu, gl = GA[rest], nrm[rest], gu[rest], gl[rest]
+            lo_ = np.where(gl[single] <= -INF, -np.inf, gl[single]) / a
+            np.minimum.at(ubK, col, np.minimum(np.where(a > 0, u, lo_), INF))
+            np.maximum.at(lbK, col, np.maximum(np.where(a > 0, lo_, u), -INF))
+        rk = (rnnz >= 2) & ~drop_rows
+        kp = np.flatnonzero(keep)
+        GAk = GA[np.flatnonzero(rk)][:, kp].toarray()
+        gu, gl = gu[rk], gl[rk]
+        lbK, ubK = lbK[kp], ubK[kp]
+        nrm = np.abs(GAk).max(axis=1) if GAk.size else np.ones(GAk.shape[0])
+        nrm = np.where(nrm > 0, nrm, 1.0)
         gu = np.where(gu >= INF, INF, gu / nrm)
         gl = np.where(gl <= -INF, -INF, gl / nrm)
-        GA = GA / nrm[:, None]
+        GAk = GAk / nrm[:, None]
         if np.any(lbK > ubK + 1e-9) or np.any(gl > gu + 1e-9):
             infeasible = True
+        tm.append(time.perf_counter())
         H = H[np.ix_(kp, kp)]
         f = f[kp].copy()
         posz = -np.ones(ny, int)
         posz[kp] = np.arange(kp.size)
         bpz = posz[bp]
         flatz = flat[kp]
-        _tm.append(time.perf_counter())
-        # exact regularization of the binaries, tiny proximal weight on flat directions
         rho = self.rho_rel * scale
         delta = self.delta_rel * scale
-        H[bpz, bpz] += 2 * rho
-        f[bpz] -= rho
-        H[flatz, flatz] += delta
-        try:
-            L = np.linalg.cholesky(H)
-            ok = np.min(np.diag(L)) ** 2 > 1e-12 * scale
-        except np.linalg.LinAlgError:
-            ok = False
-        if not ok:
-            cz = np.flatnonzero(~np.isin(np.arange(kp.size), bpz))
-            H[cz, cz] += delta
-            L = np.linalg.cholesky(H)
-        w = sla.solve_triangular(L, f, lower=True, check_finite=False)
-        vv = 0.5 * float(w @ w)
-        _tm.append(time.perf_counter())
-        self.last_timing = np.diff(_tm)
-        return Reduced(H=np.ascontiguousarray(H), f=f, c=c, vv=vv, A=np.ascontiguousarray(GA),
+        # exact problem E (leaves, incumbents)
+        HE, fE, vvE = _regularize(H.copy(), f.copy(), bpz, flatz, rho, delta, scale)
+        # relaxation R (nodes): perspective cuts and the binary envelope, exact at 0/1 points
+        rel = None
+        HR, fR, AR, guR, glR, lbR, ubR, flatR = H.copy(), f.copy(), GAk, gu, gl, lbK, ubK, flatz
+        n_persp = n_pairs = 0
+        if relax and self.perspective and bpz.size:
+            terms = _perspective_terms(qp)
+            if terms is not None:
+                HR, fR, AR, guR, glR, lbR, ubR, flatR, n_persp = _perspective_relaxation(
+                    terms, qp, T, t0, kp, posz, self.bin_pos_y_of(qp), HR, fR, AR, guR, glR, lbR, ubR,
+                    flatR, self.persp_cuts, self.persp_theta)
+        if relax and self.binary_envelope and bpz.size >= 2:
+            HR, fR, AR, guR, glR, lbR, ubR, flatR, n_pairs = _binary_envelope(
+                HR, fR, AR, guR, glR, lbR, ubR, flatR, bpz, scale)
+        if n_persp or n_pairs:
+            HR, fR, vvR = _regularize(HR, fR, bpz, flatR, rho, delta, scale)
+            rel = Relaxation(H=np.ascontiguousarray(HR), f=fR, c=c, vv=vvR, A=np.ascontiguousarray(AR),
+                             bu=np.concatenate([ubR, guR]), bl=np.concatenate([lbR, glR]), bin_pos=bpz)
+        tm.append(time.perf_counter())
+        self.last_timing = np.diff(tm)
+        return Reduced(H=np.ascontiguousarray(HE), f=fE, c=c, vv=vvE, A=np.ascontiguousarray(GAk),
                        bu=np.concatenate([ubK, gu]), bl=np.concatenate([lbK, gl]),
                        bin_pos=bpz, T=T, t0=t0, keep=kp, slack_fill=fill,
-                       infeasible=infeasible,
-                       reg=dict(rho=rho, delta=delta, n_flat=int(flatz.sum()), n_dropped=len(fill)))
+                       infeasible=infeasible, rel=rel,
+                       reg=dict(rho=rho, delta=delta, n_flat=int(flatz.sum()), n_dropped=len(fill),
+                                n_pairs=n_pairs, n_persp=n_persp))
+
+    def bin_pos_y_of(self, qp):
+        return self.bin_pos_y
+
+    @staticmethod
+    def _presolve_plan(GA, gu, gl, cand):
+        """Free slacks to drop: (columns, their rows concatenated, (start, end) per column)."""
+        GC = GA.tocsc()
+        cols, rows, spans = [], [], []
+        used = np.zeros(GA.shape[0], bool)
+        dropped = np.zeros(GA.shape[1], bool)
+        for j in np.flatnonzero(cand):
+            rj = GC.indices[GC.indptr[j]:GC.indptr[j + 1]]
+            aj = GC.data[GC.indptr[j]:GC.indptr[j + 1]]
+            if rj.size == 0 or used[rj].any():
+                continue
+            if not np.all(np.where(aj > 0, gu[rj] >= INF, gl[rj] <= -INF)):
+                continue
+            members = np.concatenate([GA.indices[GA.indptr[r]:GA.indptr[r + 1]] for r in rj])
+            if dropped[members].any():
+                continue
+            spans.append((len(rows), len(rows) + rj.size))
+            rows.extend(rj.tolist())
+            cols.append(j)
+            used[rj] = True
+            dropped[j] = True
+        return np.array(cols, int), np.array(rows, int), spans
+
+    def _inv_order(self, n):
+        if getattr(self, "_inv_cache", None) is None or self._inv_cache[0] is not self.basic:
+            order = np.concatenate([self.nonbasic, self.basic])
+            inv = np.empty(n, int)
+            inv[order] = np.arange(n)
+            self._inv_cache = (self.basic, inv)
+        return self._inv_cache[1]
 
 
 # ----------------------------------------------------------------------------- B&B
@@ -460,6 +728,7 @@ class _QP:
         self.m.settings = st
         self.solves = 0
         self.iters = 0
+        self.flags = {}
         self._bound_on = None
 
     def solve(self, lo, hi, bound=None):
@@ -484,6 +753,7 @@ class _QP:
         z, fval, flag, info = self.m.solve()
         self.solves += 1
         self.iters += int(info.get("iterations", 0))
+        self.flags[flag] = self.flags.get(flag, 0) + 1
         if flag == 1 or flag == 2:
             z = np.array(z)
             return 1, z, red.value(z)
@@ -516,7 +786,7 @@ def _gap(ub, lb):
 
 def solve_miqp(qp: QPData, binary_start=None, time_limit=None, rel_gap=1e-6, abs_gap=1e-9,
                method="python", node_limit=None, reducer: Reducer | None = None,
-               branching="first", settings=None) -> MIQPResult:
+               branching="first", settings=None, relaxation=False) -> MIQPResult:
     """Solve the MIQP exactly (to ``rel_gap``) by branch & bound over DAQP relaxations.
 
     ``binary_start``: values of the binaries (in ``qp.bin_idx`` order), e.g. the shifted
@@ -526,7 +796,7 @@ def solve_miqp(qp: QPData, binary_start=None, time_limit=None, rel_gap=1e-6, abs
     """
     t_start = time.perf_counter()
     reducer = reducer or Reducer()
-    red = reducer.reduce(qp)
+    red = reducer.reduce(qp, relax=relaxation and method == "python")
     nb = red.bin_pos.size
     t_setup = time.perf_counter() - t_start
     deadline = t_start + time_limit if time_limit else np.inf
@@ -555,22 +825,25 @@ def solve_miqp(qp: QPData, binary_start=None, time_limit=None, rel_gap=1e-6, abs
     if method == "native":
         return _solve_native(red, binary_start, time_limit, rel_gap, settings, finish)
 
-    Q = _QP(red, settings)
+    QE = _QP(red, settings)
+    QR = _QP(red.rel, settings) if (red.rel is not None and relaxation) else QE
     ub, z_inc, src = np.inf, None, ""
 
     def tol(u):
         return max(abs_gap, rel_gap * max(1.0, abs(u)))
 
-    def try_incumbent(bits, label):
+    def exact(bits, label):
+        """Exact value of a bit assignment (QP with the bits fixed); updates the incumbent."""
         nonlocal ub, z_inc, src
-        st, z, fv = Q.solve(bits, bits, None)
+        st, z, fv = QE.solve(bits, bits, None)
         if st == 1 and fv < ub:
             ub, z_inc, src = fv, z, label
+        return fv if st == 1 else np.inf
 
     if binary_start is not None:
         bits = np.clip(np.round(np.asarray(binary_start, float).ravel()), 0, 1)
         if bits.size == nb:
-            try_incumbent(bits, "warm_start")
+            exact(bits, "warm_start")
 
     stack = [(np.zeros(nb), np.ones(nb), -np.inf)]  # depth first: (lo, hi, parent bound)
     nodes = 0
@@ -584,18 +857,20 @@ def solve_miqp(qp: QPData, binary_start=None, time_limit=None, rel_gap=1e-6, abs
         if pb >= ub - tol(ub):
             continue
         nodes += 1
-        st, z, fv = Q.solve(lo, hi, ub - tol(ub) if np.isfinite(ub) else None)
+        free = np.flatnonzero(lo < hi)
+        if free.size == 0:  # leaf: the exact QP
+            exact(lo, "leaf")
+            continue
+        st, z, fv = QR.solve(lo, hi, ub - tol(ub) if np.isfinite(ub) else None)
         if st == -1:
             continue  # infeasible, or its bound is >= the incumbent (DAQP's dual bound)
         if st != 1:
-            if np.all(lo == hi):
-                continue
             z, fv = None, pb  # numerical failure: branch without a bound (safe)
+        fv = max(fv, pb)
         if nodes == 1:
             root_bound = fv
         if fv >= ub - tol(ub):
             continue
-        free = np.flatnonzero(lo < hi)
         if z is not None:
             zb = z[red.bin_pos]
             frac = np.minimum(zb - lo, hi - zb)
@@ -604,14 +879,13 @@ def solve_miqp(qp: QPData, binary_start=None, time_limit=None, rel_gap=1e-6, abs
             zb = 0.5 * (lo + hi)
             frac = np.full(nb, 0.5)
             fr = free
-        if fr.size == 0:
-            if free.size and np.any(np.abs(zb[free] - np.round(zb[free])) > 1e-9):
-                try_incumbent(np.round(zb), "leaf")  # nearly integral: fix exactly
-            elif fv < ub:
-                ub, z_inc, src = fv, z, "relaxation"
-            continue
-        if nodes == 1:
-            try_incumbent(np.round(zb), "rounding")
+        if fr.size == 0 or nodes == 1:
+            # integral relaxation (or root rounding): the exact value of these bits
+            ev = exact(np.round(zb), "relaxation" if fr.size == 0 else "rounding")
+            if fr.size == 0:
+                if QR is QE or ev <= fv + tol(ev):
+                    continue  # the relaxation is exact here: node closed
+                fr = free  # relaxation below the exact value: keep branching on free bits
             if fv >= ub - tol(ub):
                 continue
         j = fr[0] if branching == "first" else fr[np.argmax(frac[fr])]
@@ -621,7 +895,7 @@ def solve_miqp(qp: QPData, binary_start=None, time_limit=None, rel_gap=1e-6, abs
         hi_dn[j] = 0.0
         up, dn = (lo_up, hi, fv), (lo, hi_dn, fv)
         stack += [dn, up] if zb[j] >= 0.5 else [up, dn]
-    stats = (nodes, Q.solves)
+    stats = (nodes, QE.solves + (QR.solves if QR is not QE else 0))
     if limit_hit:
         bound = min([b for _, _, b in stack] + [ub]) if nodes > 1 else root_bound
         if z_inc is None:
@@ -748,7 +1022,7 @@ class DAQP_BNB(QpSolver):
                           rel_gap=opts.get("rel_gap", 1e-6), abs_gap=opts.get("abs_gap", 1e-9),
                           method=opts.get("bnb", "python"), node_limit=opts.get("node_limit"),
                           reducer=red, branching=opts.get("branching", "first"),
-                          settings=opts.get("daqp"))
+                          settings=opts.get("daqp"), relaxation=opts.get("relaxation", False))
 
     def invert(self, res: MIQPResult, inverse_data):
         status = self.STATUS.get(res.status, s.SOLVER_ERROR)

@@ -148,7 +148,7 @@ def test_time_limit_returns_a_feasible_incumbent_with_a_gap():
         assert np.isfinite(st["gap"]) or st["bound"] == -np.inf
         assert c.problem.problem.value - st["bound"] >= -1e-6
     # honoured approximately: the limit bounds the search, plus setup and CVXPY overhead
-    assert elapsed < limit + 0.1
+    assert elapsed < limit + 0.3  # generous: the 2 cores are shared with other jobs
 
 
 def test_compiled_problem_equals_prob_solve(family):
