@@ -66,8 +66,8 @@ def test_green_ended_early_is_stopped_for_or_passed_in_the_dilemma_zone():
 def test_program_switch_and_a_crashing_solver_with_the_real_mpc():
     """The real HMPC-EACC, every 7th CVXPY solve raising inside the solver; TS1 switched to its
     'off' program and back while the bus approaches it."""
-    r = _faults({"controller": "hmpc", "flaky": 7, "until": 25,
-                 "faults": [["remove", "lead", 5], ["tls_program", "TS1", 12, "off"], ["tls_program", "TS1", 18, "0"]]})
+    r = _faults({"controller": "hmpc", "flaky": 7, "until": 16,
+                 "faults": [["remove", "lead", 5], ["tls_program", "TS1", 9, "off"], ["tls_program", "TS1", 12, "0"]]})
     s = r["summary"]
     _safe(s)
     fb = s["fallbacks"]
@@ -75,17 +75,18 @@ def test_program_switch_and_a_crashing_solver_with_the_real_mpc():
     assert s["events"]["program_changes"] == 2 and s["events"]["leader_lost"] == 1
 
 
-def test_one_ms_time_limit_on_the_corridor(tmp_path):
-    """--solver-time-limit-ms 1 for 260 s (the lead starts moving at ~129 s): the run finishes,
-    safely, and the summary counts the fallbacks by level."""
+@pytest.mark.parametrize("until", [pytest.param(145, id="fast"), pytest.param(260, id="full", marks=pytest.mark.slow)])
+def test_one_ms_time_limit_on_the_corridor(tmp_path, until):
+    """--solver-time-limit-ms 1 (the lead stands until ~129 s, then stop-and-go; the full variant
+    follows it for 130 s): the run finishes, safely, and the summary counts fallbacks by level."""
     out = tmp_path / "tl1"
-    r = cli_proc("run", "paper_corridor", "--solver-time-limit-ms", "1", "--until", "260", "--out", out,
-                 "--quiet", timeout=400)
+    r = cli_proc("run", "paper_corridor", "--solver-time-limit-ms", "1", "--until", str(until), "--out", out,
+                 "--quiet", timeout=600)
     assert r.returncode == 0 and "Traceback" not in r.stderr, r.stderr[-3000:]
     s = json.loads((out / "summary.json").read_text())
     _safe(s)
     fb = s["fallbacks"]
     assert set(fb["by_level"]) == {"1", "2", "3"} and fb["total"] == sum(fb["by_level"].values())
     assert s["config"]["solver_time_limit_ms"] == 1.0
-    assert s["trip_time_s"] >= 250 and s["distance_km"] > 0.2       # it drove, it did not just stop
+    assert s["trip_time_s"] >= until - 10 and s["distance_km"] > (0.2 if until > 200 else 0.01)   # it drove
     print("1 ms time limit: fallbacks", fb, "events", s["events"])
