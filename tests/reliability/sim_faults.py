@@ -13,6 +13,9 @@ a few trace facts. Faults (all in the paper corridor unless ``scenario`` says ot
 * ``["tls_early", TLS, D]``: while the bus is D m or less before TLS and it shows green, the
   running phase is cut to 0.5 s (``setPhaseDuration``): green ends early.
 * ``["tls_program", TLS, T, PROGRAM]``: ``trafficlight.setProgram`` at T.
+* ``["tls_actuated", TLS, T, D]``: from T on, once TLS is the bus's next light within D m, it
+  switches (``setProgramLogic``) to an actuated copy of its program (type 3, green minDur 5 s):
+  with ``tls_early`` an actuated green ends early.
 
 ``"controller": "hmpc"`` drives the bus with the real MPC (``"flaky": K``: every K-th CVXPY solve
 raises inside the solver call), otherwise the P-follower of tests/cosim/test_driver.py.
@@ -78,6 +81,16 @@ class Faults:
                             sim.trafficlight.setPhaseDuration(tls, 0.5)
                             self.done[i] = (t, round(dist, 1), round(V.getSpeed("bus"), 2))
                         break
+            elif kind == "tls_actuated" and t >= f[2] and "bus" in ids:
+                nxt = V.getNextTLS("bus")
+                if not nxt or nxt[0][0] != f[1] or nxt[0][2] > f[3]:
+                    continue
+                tl = sim.trafficlight
+                cur = next(lg for lg in tl.getAllProgramLogics(f[1]) if lg.programID == tl.getProgram(f[1]))
+                phases = [tl.Phase(p.duration, p.state, 5.0 if "G" in p.state else p.duration,
+                                   60.0 if "G" in p.state else p.duration) for p in cur.phases]
+                tl.setProgramLogic(f[1], tl.Logic("act", 3, tl.getPhase(f[1]), phases))
+                self.done[i] = t
             elif kind == "tls_program" and t >= f[2]:
                 sim.trafficlight.setProgram(f[1], f[3])
                 self.done[i] = t

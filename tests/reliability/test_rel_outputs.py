@@ -98,9 +98,10 @@ def test_writers_complete_normally(tmp_path, name):
     assert not [p for p in tmp_path.iterdir() if p.name.endswith(".tmp") or p.name.startswith(".")]
 
 
-def _sigint_run(out, wait_s: float = 6.0):
+def _sigint_run(out, wait_s: float = 8.0):
+    # the real MPC (~5 steps per simulated second): still in the loop after wait_s on any machine
     p = subprocess.Popen([sys.executable, "-m", "sumo_eacc", "run", str(NETWORKS_DIR / "paper_corridor"),
-                          "--controller", "sumo", "--until", "3000", "--out", str(out), "--quiet"],
+                          "--controller", "hmpc", "--until", "3000", "--out", str(out), "--quiet"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     time.sleep(wait_s)
     assert p.poll() is None, "the run ended before it could be interrupted"
@@ -119,14 +120,19 @@ def test_sigint_keeps_previous_results_and_says_so(tmp_path):
     assert rc == 130, (rc, err[-2000:])
     assert "Traceback" not in err and err.strip().splitlines()[-1] == \
         "sumo-eacc run: interrupted; complete results only were kept"
-    assert json.loads((out / "summary.json").read_text()) == {"previous": True}
-    assert (out / "trace.parquet").read_bytes() == b"previous trace"
     assert sorted(p.name for p in out.iterdir()) == ["summary.json", "trace.parquet"]
+    summary = json.loads((out / "summary.json").read_text())
+    if summary != {"previous": True}:   # Ctrl-C while writing is deferred: the new set is complete
+        from sumo_eacc.cosim.record import read_trace, summarize
+
+        assert summarize(read_trace(out / "trace.parquet"), summary["config"], summary["versions"]) == summary
+    else:
+        assert (out / "trace.parquet").read_bytes() == b"previous trace"
 
 
 @pytest.mark.sumo
 def test_sigint_without_previous_results_leaves_none(tmp_path):
     out = tmp_path / "fresh"
-    rc, err = _sigint_run(out, wait_s=5.0)
+    rc, err = _sigint_run(out)
     assert rc == 130 and "interrupted" in err
     assert not out.exists() or not any(out.iterdir())

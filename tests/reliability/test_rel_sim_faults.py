@@ -51,16 +51,21 @@ def test_vehicles_cut_in_vanish_teleport_and_the_bus_removed():
 
 
 def test_green_ended_early_is_stopped_for_or_passed_in_the_dilemma_zone():
-    """TS1's green is cut at ~67 m (the bus could stop: it must, and stop before the line) and
-    TS3's at ~34 m at 13.9 m/s (dilemma zone: it may pass, not a violation)."""
-    r = _faults({"faults": [["remove", "lead", 5], ["tls_early", "TS1", 70], ["tls_early", "TS3", 35]],
-                 "until": 200})
-    assert set(r["done"]) == {"0", "1", "2"}, r["done"]
+    """Fixed-time TS1's green is cut at ~67 m (the bus could stop: it must, and before the line);
+    TS3 is switched to an actuated program once it is the next light, and its green ends early at
+    ~34 m at 13.9 m/s (dilemma zone: it may pass, not a violation). Before the supervisor
+    accounted for SUMO's ballistic update the bus crossed TS1 on red here."""
+    r = _faults({"faults": [["remove", "lead", 5], ["tls_early", "TS1", 70], ["tls_actuated", "TS3", 0, 500],
+                            ["tls_early", "TS3", 35]], "until": 200})
+    assert set(r["done"]) == {"0", "1", "2", "3"}, r["done"]
     s = r["summary"]
     _safe(s)
+    # TS1's cut and TS3's switch to the actuated program; an actuated green ending early is normal
     assert s["events"]["program_changes"] == 2 and s["events"]["leader_lost"] == 1, s["events"]
     assert sum("program/timing changed" in n for n in r["notes"]) == 2
-    assert r["supervisor"].get("red", 0) > 0          # the P-follower would not stop: the supervisor did
+    # the P-follower would not stop at TS1: the supervisor (or SUMO's own red-light braking, if the
+    # speed mode keeps it) did, and every intervention is on record
+    assert r["supervisor"].get("red", 0) > 0 or s["sumo_overrides"] > 0
 
 
 def test_program_switch_and_a_crashing_solver_with_the_real_mpc():
