@@ -194,11 +194,16 @@ def _check_net(net: Path) -> None:
     lanes = 0
     try:
         with (gzip.open(net, "rb") if net.name.endswith(".gz") else open(net, "rb")) as fh:
-            for i, (_, el) in enumerate(ET.iterparse(fh, events=("start",))):
-                if i == 0 and el.tag != "net":
-                    raise InputError(f"{net}: not a SUMO network (root element <{el.tag}>)")
-                if el.tag == "lane":
-                    lanes += 1
+            root = None
+            for event, el in ET.iterparse(fh, events=("start", "end")):
+                if root is None:
+                    root = el
+                    if el.tag != "net":
+                        raise InputError(f"{net}: not a SUMO network (root element <{el.tag}>)")
+                elif event == "end":
+                    lanes += el.tag == "lane"
+                    if el.tag in ("edge", "junction", "tlLogic", "connection"):
+                        root.clear()   # streaming: big OSM nets stay small in memory
     except ET.ParseError as exc:
         raise InputError(f"{net}: malformed network XML: {_one_line(exc)}") from None
     except (OSError, EOFError) as exc:  # unreadable, bad gzip
