@@ -195,15 +195,21 @@ def _run_detail(o: RunOutcome, trace=None) -> dict:
         import numpy as np
 
         bus = trace[trace["role"] == "bus"]
-        sv = bus["solve_ms"].to_numpy(float)
-        sv = sv[np.isfinite(sv)]
+        # steps where the controller really solved: not the dwell steps it skips (solve_ms 0)
+        solved = bus[bus["solve_ms"].notna() & (bus["solver_status"].astype(str) != "skipped")]
+        sv = solved["solve_ms"].to_numpy(float)
+        d["solve_ms_summary"] = dict(d["solve_ms"])   # the driver's summary (includes skipped steps)
+        if len(sv):
+            d["solve_ms"] = {"median": float(np.median(sv)), "p95": float(np.percentile(sv, 95)),
+                             "max": float(sv.max())}
         d["solve_ms"]["mean"] = float(sv.mean()) if len(sv) else None
         d["solve_ms"]["steps"] = int(len(sv))
+        d["solve_ms"]["skipped_steps"] = int((bus["solver_status"].astype(str) == "skipped").sum())
         d["solve_ms"]["over_200ms"] = int((sv > 200.0).sum())
         stat = bus.loc[bus["solve_ms"].notna(), "solver_status"].astype(str).value_counts()
         d["solver_status_counts"] = {str(k): int(v) for k, v in stat.items()}
         d["solve_ms"]["limit_hits"] = int(sum(v for k, v in stat.items() if "limit" in str(k).lower()))
-        w = bus[bus["time_s"] <= WINDOW_S]["solve_ms"].to_numpy(float)
+        w = solved[solved["time_s"] <= WINDOW_S]["solve_ms"].to_numpy(float)
         w = w[np.isfinite(w)]
         d["solve_ms_window"] = {"until_s": WINDOW_S, "steps": int(len(w)),
                                 "median": float(np.median(w)) if len(w) else None,
@@ -266,7 +272,8 @@ def collect(specs: list[RunSpec], outcomes: dict[str, RunOutcome], traces: dict)
         t3[f"n{n}_ms"] = sm.get("median") if ok(name) else None
         t3[f"n{n}"] = {"run": name, **sm, "solver": r.get("solver"),
                        "fallbacks": (r.get("fallbacks") or {}).get("total")}
-    t3["statistic"] = "median of the per-step solve_ms (controller wall time per 0.2 s step)"
+    t3["statistic"] = ("median of the per-step solve_ms (controller wall time per 0.2 s step) over the steps "
+                       "the controller solved (dwell steps, which it skips with 0 ms, excluded)")
     t3["window"] = {f"n{n}": runs.get(name, {}).get("solve_ms_window")
                     for n, name in ((8, "t2_hmpc_n8"), (15, "t2_hmpc_n15"), (25, "t3_hmpc_n25"))}
     # Table I runs' solve times, for completeness
@@ -466,6 +473,11 @@ def report_markdown(res: dict) -> str:
             w = win.get(f"n{n}") or {}
             L.append(f"| {n} | {_f(w.get('steps'))} | {_f(w.get('median'), 1)} | {_f(w.get('p95'), 1)} | {_f(w.get('max'), 1)} |")
         L.append("")
+    fb = ", ".join(f"N={n}: {_f((t3.get(f'n{n}') or {}).get('fallbacks'))}" for n in (8, 15, 25))
+    L.append(f"Statistics over the steps the controller solved (dwell steps, skipped with 0 ms, excluded). "
+             f"Controller fallbacks (no usable solution in time: previous plan shifted / engine-on QP): {fb}. "
+             "A limit hit returns the best incumbent (status `limit`); without one the fallback chain acts.")
+    L.append("")
     L.append(f"Ours: Python {m['python']} (CVXPY problem update + solver), {m['cpu_model']}, one controller per "
              f"process, {cfg['workers']} runs in parallel on {m['usable_cpus']} cores shared with other jobs. "
              f"Paper: {P['table3']['machine']} (mean). The sample time is 200 ms: a step is real-time capable if it "
