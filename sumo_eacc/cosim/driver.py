@@ -14,10 +14,17 @@ API
 
 Speed-mode decision
 -------------------
-Controlled buses run with **speedMode 0**: ``setSpeed`` is obeyed exactly, so SUMO does not
-silently reshape the controller's command by its vType accel/decel limits or Krauss safe speed
-(speedMode 31 would). Safety is then the job of an explicit, controller-independent **safety
-supervisor** in this module, applied to every command before setSpeed:
+Controlled buses run with **speedMode 0** (``CONTROLLED_SPEED_MODE``): ``setSpeed`` is obeyed
+exactly, so SUMO does not reshape the controller's command by its vType accel/decel limits or its
+Krauss safe speed (speedMode 31 would). The one exception is a junction where the bus has no
+priority (a permissive left turn 'g', an unsignalized minor approach): the MPC does not model
+crossing foes, so within ``YIELD_ZONE_M`` of such a junction and while crossing it the bus runs
+with ``YIELD_SPEED_MODE`` (25: safe speed, right of way, red light) and SUMO's junction model
+makes it yield; every step where SUMO's speed then differs from the command is counted
+(``ev_sumo_override``), never silent. (With speedMode 0 throughout, buses turning left at a
+permissive green collided with oncoming traffic in city_grid; with speedMode 8 they still did.)
+Safety against the leader and at red lights is the job of an explicit, controller-independent
+**safety supervisor** in this module, applied to every command before setSpeed:
 
 1. physics: 0 <= v' and v' >= v - b_e·dt (b_e = the bus's emergencyDecel);
 2. gap: after this step the bus can still stop within C = gap - 1 m + v_l²/(2 b_l) behind a
@@ -80,6 +87,31 @@ GAP_MARGIN_M = 1.0
 LINE_MARGIN_M = 0.1   # protects the line itself; the MPC aims 0.3 m before it
 DEFAULT_D_MIN_M = 4.0   # MPCSettings defaults (paper eq. 6) when a controller has no settings
 DEFAULT_H_S_S = 1.0
+#: speedMode of controlled buses (exact), and near/inside junctions where they must yield.
+CONTROLLED_SPEED_MODE = 0
+YIELD_SPEED_MODE = 25
+YIELD_ZONE_M = 40.0
+#: link states where the bus must give way: permissive green, minor, equal, stop, all-way stop
+YIELD_LINK_STATES = frozenset("gm=sw")
+
+
+def _must_yield(sim, vid: str, yielding: bool, lane_length: dict) -> bool:
+    """Whether the bus approaches (within YIELD_ZONE_M) or is inside a junction where it has no
+    priority. Inside the junction it keeps the mode it entered with."""
+    V = sim.vehicle
+    lane = V.getLaneID(vid)
+    if lane.startswith(":"):
+        return yielding
+    links = V.getNextLinks(vid)
+    if not links:
+        return False
+    link = links[0]
+    state = link[5] if isinstance(link, tuple) else link.state
+    if state not in YIELD_LINK_STATES:  # 'G'/'M' priority, red/amber: the controller's own job
+        return False
+    if lane not in lane_length:
+        lane_length[lane] = float(sim.lane.getLength(lane))
+    return lane_length[lane] - float(V.getLanePosition(vid)) <= YIELD_ZONE_M
 
 
 @dataclass(frozen=True)
@@ -90,6 +122,7 @@ class RunOptions:
     prediction: str | None = None         # "pmpc": give the controller the lead's future speeds
     sensor_range_m: float = 100.0
     safety_supervisor: bool = True
+    speed_mode: int | None = None         # None: CONTROLLED_SPEED_MODE (+ YIELD_SPEED_MODE at junctions)
     gui: bool = False
     progress: bool = False
     out_dir: Path | None = None           # None: do not write files
@@ -127,6 +160,7 @@ class _Bus:
     h_s: float
     decel_e: float
     engine_on: bool = True
+    speed_mode: int = CONTROLLED_SPEED_MODE
     last_cmd: Command | None = None
     held_since: float | None = None
     steps: int = 0
@@ -334,6 +368,8 @@ def run_simulation(scenario: Scenario, controller_factory: Callable[[str], Any],
     if not until > 0:
         raise InputError(f"--until must be positive, got {until}")
     notes: list[str] = list(scenario.notes)
+    speed_mode = opt.speed_mode if opt.speed_mode is not None else CONTROLLED_SPEED_MODE
+    lane_lengths: dict[str, float] = {}
 
     # a probe controller tells us the peer type / extra SUMO args before SUMO starts
     probe = controller_factory(scenario.bus_ids[0] if scenario.bus_ids else "")
@@ -428,7 +464,7 @@ def run_simulation(scenario: Scenario, controller_factory: Callable[[str], Any],
                 notes.append(f"{vid}: emission class {V.getEmissionClass(vid)} replaced by {HBEFA4_BUS} for fuel_hbefa")
                 V.setEmissionClass(vid, HBEFA4_BUS)
             if not passive:
-                V.setSpeedMode(vid, 0)
+                V.setSpeedMode(vid, speed_mode)
             decel_e = float(V.getEmergencyDecel(vid))
             buses[vid] = _Bus(vid, ctrl, obs, BusMonitor(vid), passive, every, d_min, h_s, decel_e,
                               route_len=len(V.getRoute(vid)))
@@ -535,6 +571,12 @@ def run_simulation(scenario: Scenario, controller_factory: Callable[[str], Any],
                                      + (f" ({st.leader_id}, gap {st.leader_gap_m:.1f} m)" if key == "ev_cut_in" else ""))
                         log.info("%s: %s at t=%.1f", vid, what, now)
                 if not b.passive:
+                    if speed_mode == CONTROLLED_SPEED_MODE:
+                        yielding = _must_yield(sim, vid, b.speed_mode == YIELD_SPEED_MODE, lane_lengths)
+                        want = YIELD_SPEED_MODE if yielding else CONTROLLED_SPEED_MODE
+                        if want != b.speed_mode:
+                            V.setSpeedMode(vid, want)
+                            b.speed_mode = want
                     V.setSpeed(vid, applied)
                     b.monitor.applied(applied)
                 row = _row(st, "bus", b.engine_on, cmd, mode, applied, reason, safe_gap)
@@ -587,7 +629,7 @@ def run_simulation(scenario: Scenario, controller_factory: Callable[[str], Any],
         "prediction": opt.prediction,
         "sensor_range_m": opt.sensor_range_m,
         "safety_supervisor": opt.safety_supervisor,
-        "speed_mode": 0,
+        "speed_mode": speed_mode,
         "sumo_command": sumo_cmd[1:],
         "trace_format": opt.trace_format,
         "fuel_density_g_per_L": density,
