@@ -43,6 +43,8 @@ from dataclasses import asdict
 from datetime import datetime, timezone
 from pathlib import Path
 
+import numpy as np
+
 from ..errors import InputError
 from .compare import RunOutcome, RunSpec, _atomic_write, execute_runs, savings_pct
 
@@ -163,6 +165,31 @@ def _trace(run_dir: Path):
     return None
 
 
+def fuel_split(df, dt: float) -> dict:
+    """Where one vehicle's engine-model fuel goes: standstill (idle), coasting/braking with the
+    engine on (F_t <= 0 while moving: the zero-torque fuel, no overrun cut-off modeled), rest."""
+    v = df["speed_mps"].to_numpy(float)
+    on = df["engine_on"].to_numpy(bool)
+    f = np.nan_to_num(df["fuel_g_s"].to_numpy(float)) * dt
+    tr = np.nan_to_num(df["traction_N"].to_numpy(float))
+    still = v < 0.05
+    coast = ~still & on & (tr <= 1e-6)
+    return {"standstill_s": float(still.sum() * dt), "fuel_standstill_g": float(f[still].sum()),
+            "engine_off_standstill_s": float((still & ~on).sum() * dt),
+            "engine_off_moving_s": float((~still & ~on).sum() * dt),
+            "coast_engine_on_s": float(coast.sum() * dt), "fuel_coast_engine_on_g": float(f[coast].sum()),
+            "fuel_moving_g": float(f[~still].sum())}
+
+
+def _cutoff_savings(ref_fuel, ref_split, host_fuel, host_split):
+    """Savings if both had an overrun fuel cut-off (coasting fuel with the engine on -> 0)."""
+    if None in (ref_fuel, host_fuel) or not ref_split or not host_split:
+        return None
+    r = ref_fuel - ref_split["fuel_coast_engine_on_g"]
+    h = host_fuel - host_split["fuel_coast_engine_on_g"]
+    return savings_pct(r, h)
+
+
 def _run_detail(o: RunOutcome, trace=None) -> dict:
     spec = o.spec
     d = {"spec": asdict(spec), "status": o.status, "dir": str(o.out_dir), "wall_s": o.wall_s, "error": o.error}
@@ -192,8 +219,6 @@ def _run_detail(o: RunOutcome, trace=None) -> dict:
         "solver": cfg.get("solver"), "until_s": cfg.get("until_s"), "lead": s.get("lead"),
     })
     if trace is not None:
-        import numpy as np
-
         bus = trace[trace["role"] == "bus"]
         # steps where the controller really solved: not the dwell steps it skips (solve_ms 0)
         solved = bus[bus["solve_ms"].notna() & (bus["solver_status"].astype(str) != "skipped")]
@@ -220,6 +245,13 @@ def _run_detail(o: RunOutcome, trace=None) -> dict:
 
         d["rms_jerk_mps3"] = rms_jerk(bus.sort_values("time_s"))
         d["idle_time_s"] = float(((bus["speed_mps"] < 0.05) & bus["engine_on"]).sum()) * float(cfg.get("step_length_s", 0.2))
+        modes = bus["mode"].astype(str)
+        d["follow_share"] = float(modes.str.startswith("follow").mean()) if len(bus) else None
+        dt = float(cfg.get("step_length_s", 0.2))
+        d["fuel_split"] = fuel_split(bus, dt)
+        lead = trace[trace["role"] == "lead"]
+        if len(lead):
+            d["lead_fuel_split"] = fuel_split(lead, dt)
     return d
 
 
@@ -244,7 +276,10 @@ def collect(specs: list[RunSpec], outcomes: dict[str, RunOutcome], traces: dict)
                         "preceding_fuel_g": lead.get("fuel_g"), "preceding_distance_km": lead.get("distance_km"),
                         "preceding_fuel_l_per_100km": lead.get("fuel_l_per_100km"),
                         "savings_per_km_pct": savings_pct(lead.get("fuel_l_per_100km"), r.get("fuel_l_per_100km")),
-                        "rms_jerk_mps3": r.get("rms_jerk_mps3"), "min_gap_margin_m": r.get("min_gap_margin_m")}
+                        "rms_jerk_mps3": r.get("rms_jerk_mps3"), "min_gap_margin_m": r.get("min_gap_margin_m"),
+                        "fuel_split": r.get("fuel_split"), "preceding_fuel_split": r.get("lead_fuel_split"),
+                        "savings_if_fuel_cutoff_pct": _cutoff_savings(lead.get("fuel_g"), r.get("lead_fuel_split"),
+                                                                      r.get("fuel_g"), r.get("fuel_split"))}
     # Table II
     t2: dict = {}
     for n in (8, 15):
@@ -262,6 +297,9 @@ def collect(specs: list[RunSpec], outcomes: dict[str, RunOutcome], traces: dict)
                 "stops_at_red_baseline": b.get("stops_at_red"), "stops_at_red_hmpc": h.get("stops_at_red"),
                 "engine_off_hmpc_s": h.get("engine_off_time_s"), "idle_baseline_s": b.get("idle_time_s"),
                 "idle_hmpc_s": h.get("idle_time_s"), "arrived_baseline": b.get("arrived"), "arrived_hmpc": h.get("arrived"),
+                "fuel_split_baseline": b.get("fuel_split"), "fuel_split_hmpc": h.get("fuel_split"),
+                "savings_if_fuel_cutoff_pct": _cutoff_savings(b.get("fuel_g"), b.get("fuel_split"),
+                                                              h.get("fuel_g"), h.get("fuel_split")),
             })
         t2[f"n{n}"] = row
     # Table III
@@ -292,7 +330,7 @@ def make_figures(specs: list[RunSpec], outcomes: dict, traces: dict, out: Path) 
     from ..scenario import load_scenario
     from . import plots
 
-    figs, notes = [], []
+    figs, notes, crossings = [], [], []
     s = MPCSettings()
     try:
         figs.append(plots.plot_engine_map(out / "fig3_engine_map.png").path.name)
@@ -327,6 +365,14 @@ def make_figures(specs: list[RunSpec], outcomes: dict, traces: dict, out: Path) 
         t1 = max(float(x["time_s"].max()) for x in series.values())
         lights = plots.light_schedules(first, sc.net_file, sc.additional_files, t0, t1)
         stops = plots.bus_stop_marks(first, sc.additional_files)
+        if lead_c is not None and n == 8:
+            lp, lt = lead_c["route_pos_m"].to_numpy(float), lead_c["time_s"].to_numpy(float)
+            for ls in lights:
+                i = int(np.searchsorted(lp, ls.position_m))
+                if 0 < i < len(lp):
+                    tc = float(lt[i])
+                    cls = next((c for a, b, c in ls.intervals if a <= tc < b), "?")
+                    crossings.append({"tls": ls.tls_id, "time_s": tc, "state": cls})
         reach = max(float(x["route_pos_m"].max()) for x in series.values())
         reached = [ls.tls_id for ls in lights if ls.position_m < reach - 5.0]
         zoom = [z for z in ("TS3", "TS5") if z in reached] or reached[-2:]
@@ -342,7 +388,7 @@ def make_figures(specs: list[RunSpec], outcomes: dict, traces: dict, out: Path) 
                                          title=f"Fig. 7b: fuel mass flow, paper_corridor, N={n}").path.name)
         figs.append(plots.plot_speed(st, out / f"speed_corridor_n{n}.png",
                                      title=f"paper_corridor, N={n}: speed").path.name)
-    return figs, notes
+    return figs, notes, crossings
 
 
 # ----------------------------------------------------------------------------------- report
@@ -420,9 +466,14 @@ def report_markdown(res: dict) -> str:
     for pred, lab in (("ftmpc", "FTMPC"), ("pmpc", "PMPC")):
         r = t1.get(pred)
         if r:
-            L.append(f"- {lab}: engine off {_f(r.get('engine_off_time_s'), 1)} s, savings per km "
-                     f"{_pct(r.get('savings_per_km_pct'))}, RMS jerk {_f(r.get('rms_jerk_mps3'), 3)} m/s³, "
-                     f"min gap margin to d_s {_f(r.get('min_gap_margin_m'), 2)} m.")
+            fs, ps = r.get("fuel_split") or {}, r.get("preceding_fuel_split") or {}
+            L.append(f"- {lab}: engine off {_f(r.get('engine_off_time_s'), 1)} s ({_f(fs.get('engine_off_moving_s'), 0)} s of "
+                     f"it gliding), savings per km {_pct(r.get('savings_per_km_pct'))}, RMS jerk "
+                     f"{_f(r.get('rms_jerk_mps3'), 3)} m/s³, min gap margin to d_s {_f(r.get('min_gap_margin_m'), 2)} m; "
+                     f"fuel at standstill {_f(fs.get('fuel_standstill_g'), 0)} g (preceding vehicle "
+                     f"{_f(ps.get('fuel_standstill_g'), 0)} g), the preceding vehicle burns "
+                     f"{_f(ps.get('fuel_coast_engine_on_g'), 0)} g coasting/braking with the engine on; savings if both "
+                     f"had an overrun fuel cut-off: {_pct(r.get('savings_if_fuel_cutoff_pct'))}.")
     L.append("")
     L.append("## Table II — HMPC-EACC vs baseline on the corridor (both PMPC)")
     L.append("")
@@ -449,6 +500,14 @@ def report_markdown(res: dict) -> str:
                      f"savings per km {_pct(row.get('savings_per_km_pct'))}; "
                      f"SUMO HBEFA4 fuel model on the same traces: {_pct(row.get('savings_hbefa_pct'))}; idle with engine on "
                      f"{_f(row.get('idle_baseline_s'), 0)} s (baseline) vs {_f(row.get('idle_hmpc_s'), 0)} s (HMPC).")
+            fb, fh = row.get("fuel_split_baseline") or {}, row.get("fuel_split_hmpc") or {}
+            L.append(f"  Fuel at standstill {_f(fb.get('fuel_standstill_g'), 0)} g (baseline) vs "
+                     f"{_f(fh.get('fuel_standstill_g'), 0)} g (HMPC, engine off {_f(fh.get('engine_off_standstill_s'), 0)} s "
+                     f"standing and {_f(fh.get('engine_off_moving_s'), 0)} s gliding); while moving "
+                     f"{_f(fb.get('fuel_moving_g'), 0)} vs {_f(fh.get('fuel_moving_g'), 0)} g. The baseline burns "
+                     f"{_f(fb.get('fuel_coast_engine_on_g'), 0)} g coasting/braking with the engine on "
+                     f"({_f(fb.get('coast_engine_on_s'), 0)} s); savings if both had an overrun fuel cut-off: "
+                     f"{_pct(row.get('savings_if_fuel_cutoff_pct'))}.")
     L.append("")
     L.append("## Table III — computation time per control step")
     L.append("")
@@ -551,10 +610,18 @@ def differences(res: dict) -> list[str]:
                "(≈2.5 km, TS1/TS3/TS5 and BS2/BS4/BS6, one lane, 50 km/h) with our own signal plans, grades and a "
                "30 km/h zone, so *which* lights the baseline catches at red differs from Fig. 7 (paper: TS3 at 1322 s "
                "and TS5 at 1986 s).")
-    out.append("**Lead through red.** The lead replays its recorded profile with speedMode 0 and so drives through "
-               "red lights and past bus stops (it is a recording, not a SUMO driver); in the paper the preceding "
-               "vehicle stops at TS1. Behind it the bus must still obey the lights, so it loses the leader at the "
-               "first red or bus stop and drives free (green wave for HMPC, set speed for the baseline).")
+    cr = res.get("lead_light_crossings") or []
+    red = [c for c in cr if c["state"] != "G"]
+    fs = runs.get("t2_hmpc_n8", {}).get("follow_share")
+    names = {"R": "red", "Y": "amber"}
+    red_text = ", ".join(f"{c['tls']} on {names.get(c['state'], c['state'])} at {c['time_s']:.0f} s" for c in red)
+    out.append("**Lead ignores lights.** The lead replays its recorded profile with speedMode 0, so it passes lights "
+               "whatever their state and never stops at bus stops (a recording, not a SUMO driver)"
+               + (f"; here it crosses {red_text}" if red else "") +
+               ". In the paper the preceding vehicle stops at TS1 with the bus. The bus must obey the lights and "
+               "serve the stops, and it catches up with the lead quickly"
+               + (f": HMPC-EACC (N=8) is in follow mode for {fs:.1%} of its steps" if fs is not None else "")
+               + ", where the green-wave reference is off (paper: ζ6 = 0 when following).")
     out.append("**Vehicle and engine.** The paper's QSS bus model and engine map are not published; we use a 13.5 t "
                "bus with the ADVISOR FC_CI60 map scaled to a 210 kW / 1120 N·m engine (docs/deviations.md), a "
                "rule-based 4-speed gearbox and no overrun fuel cut-off. Fuel savings depend directly on idle fuel "
@@ -580,6 +647,26 @@ def differences(res: dict) -> list[str]:
             out.append(f"Table II N={n}: {row['savings_pct']:+.2f} % vs paper {PAPER['table2'][f'n{n}']['savings_pct']:+.2f} %; "
                        f"stops at red baseline {row.get('stops_at_red_baseline')} vs HMPC {row.get('stops_at_red_hmpc')}, "
                        f"HMPC engine off {_f(row.get('engine_off_hmpc_s'), 0)} s.")
+    rows = [t2.get(f"n{n}", {}) for n in (8, 15)]
+    cut = [r.get("savings_if_fuel_cutoff_pct") for r in rows] + \
+          [(t1.get(p) or {}).get("savings_if_fuel_cutoff_pct") for p in ("ftmpc", "pmpc")]
+    if all(c is not None for c in cut):
+        out.append("**Why our savings are larger than the paper's.** Almost all of them come from switching the "
+                   "engine off (gliding and standing), which only HMPC-EACC may do: SUMO's HBEFA4 model, which "
+                   "sees only the speed trace and not the engine state, finds just "
+                   f"{_pct(rows[0].get('savings_hbefa_pct'))} (N=8) / {_pct(rows[1].get('savings_hbefa_pct'))} "
+                   "(N=15) on the same traces. Our QSS fuel model has no overrun fuel cut-off "
+                   "(docs/deviations.md): the baseline and the preceding vehicle burn the zero-torque fuel whenever "
+                   "they coast or brake with the engine on, which a real diesel would mostly not. Giving both sides "
+                   f"a cut-off (that coasting fuel set to 0) brings the savings to {_pct(cut[0])} / {_pct(cut[1])} "
+                   f"(Table II, N=8 / 15) and {_pct(cut[2])} / {_pct(cut[3])} (Table I, FTMPC / PMPC), much closer to "
+                   "the paper's 10.2 / 12 % and 7.1 / 12.1 %. The rest is our high idle fuel (0.5 g/s, scaled map) "
+                   "during the long standstills of the Denver cycle.")
+    if rows[0].get("stops_at_red_baseline") is not None and rows[0].get("stops_at_red_baseline") == rows[0].get("stops_at_red_hmpc"):
+        out.append("**Stops at red.** Both controllers stop equally often at red here (they follow the same lead "
+                   "closely, see above); the paper's Fig. 7 shows the HMPC bus avoiding the baseline's stops at TS3 "
+                   "and TS5 after it lost the leader at BS2. So our HMPC-vs-baseline difference is the engine "
+                   "switching and the smoother following, not the green wave.")
     if t3.get("n8_ms") is not None and t3.get("n15_ms") is not None:
         out.append(f"Table III growth with N: N=15/N=8 = {t3['n15_ms'] / t3['n8_ms']:.1f}× (paper {71 / 23:.1f}×)"
                    + (f", N=25/N=8 = {t3['n25_ms'] / t3['n8_ms']:.1f}× (paper {224 / 23:.1f}×)." if t3.get("n25_ms") else "."))
@@ -620,7 +707,7 @@ def reproduce(out: Path, quick: bool = False, workers: int = 2, solver: str | No
                     r[k] = str(Path(r[k]).resolve().relative_to(out.resolve()))
                 except ValueError:
                     pass
-    figs, fig_notes = make_figures(specs, outcomes, traces, out)
+    figs, fig_notes, crossings = make_figures(specs, outcomes, traces, out)
     solver_used = next((r.get("solver") for n, r in res["runs"].items() if n.startswith("t2_hmpc") and r.get("solver")),
                        None)
     failed = [{"name": n, "error": r.get("error") or r["status"]} for n, r in res["runs"].items()
@@ -629,6 +716,7 @@ def reproduce(out: Path, quick: bool = False, workers: int = 2, solver: str | No
         "paper": PAPER,
         "figures": figs,
         "figure_notes": fig_notes,
+        "lead_light_crossings": crossings,
         "failed": failed,
         "complete": not failed,
         "versions": versions(solver_used),

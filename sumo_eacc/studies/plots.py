@@ -340,7 +340,9 @@ def plot_following(hosts: dict[str, pd.DataFrame], lead: pd.DataFrame | None, pa
                   label=f"engine {label}")
     ax_v.set_ylabel("speed [km/h]")
     ax_v.set_title(title or "Vehicle following: preceding vehicle and HMPC-EACC host")
-    ax_v.legend(loc="upper right", ncol=2, fontsize=8)
+    lo, hi = ax_v.get_ylim()
+    ax_v.set_ylim(min(lo, 0.0), hi * 1.3)   # room for the legend above the speed limit
+    ax_v.legend(loc="upper right", ncol=4, fontsize=8)
     ax_g.set_ylabel("gap to leader [m]")
     ax_g.set_title("inter-vehicle distance (NaN = no leader within sensor range)")
     if first is not None and len(first):
