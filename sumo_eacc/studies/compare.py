@@ -231,6 +231,7 @@ def execute_runs(specs: list[RunSpec], runs_dir: Path, workers: int = 2, runner:
                 pass
             _atomic_write(d / "spec.json", json.dumps({"key": spec.key(), "purpose": spec.purpose,
                                                        "wall_s": round(wall, 2),
+                                                       "finished_unix": round(time.time(), 1),
                                                        "cpu_s": None if cpu is None else round(cpu, 2)},
                                                       indent=2) + "\n")
             outcomes[spec.name] = RunOutcome(spec, d, "done", wall, summary=read_summary(d))

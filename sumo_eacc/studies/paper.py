@@ -201,6 +201,7 @@ def _run_detail(o: RunOutcome, trace=None) -> dict:
         sj = json.loads((o.out_dir / "spec.json").read_text())
         d["wall_s"] = d["wall_s"] or sj.get("wall_s")
         d["cpu_s"] = sj.get("cpu_s")
+        d["finished_unix"] = sj.get("finished_unix")
         if d["cpu_s"] and d["wall_s"]:
             d["cpu_share"] = d["cpu_s"] / d["wall_s"]
     except (OSError, ValueError):
@@ -217,6 +218,7 @@ def _run_detail(o: RunOutcome, trace=None) -> dict:
         "teleports": s.get("teleports"), "min_gap_margin_m": s.get("min_gap_margin_m"),
         "fallbacks": s.get("fallbacks"), "solve_ms": {"median": sm.get("median"), "p95": sm.get("p95"), "max": sm.get("max")},
         "solver": cfg.get("solver"), "until_s": cfg.get("until_s"), "lead": s.get("lead"),
+        "git": (s.get("versions") or {}).get("git"),
     })
     if trace is not None:
         bus = trace[trace["role"] == "bus"]
@@ -413,11 +415,19 @@ def report_markdown(res: dict) -> str:
     L.append("")
     L.append(f"Generated {cfg['finished_utc']} by `{cfg['command']}` "
              f"({'QUICK smoke version: runs truncated, numbers NOT comparable to the paper' if cfg['quick'] else 'full reproduction'}); "
-             f"wall time {cfg['wall_s'] / 60:.1f} min, {cfg['workers']} worker process(es).")
+             f"this invocation {cfg['wall_s'] / 60:.1f} min with {cfg['workers']} worker process(es); the simulation "
+             f"runs took {_f((cfg.get('runs_time') or {}).get('sum_wall_s', 0) / 60 if (cfg.get('runs_time') or {}).get('sum_wall_s') else None, 1)} "
+             f"min of wall time in total (longest {_f(((cfg.get('runs_time') or {}).get('max_wall_s') or 0) / 60, 1)} min"
+             + (f", from first start to last end {cfg['runs_time']['span_s'] / 60:.1f} min" if (cfg.get('runs_time') or {}).get('span_s') else "")
+             + "; reused runs keep their original times).")
     git = (res.get("versions") or {}).get("git") or {}
     L.append(f"Code: sumo-eacc {res['versions'].get('sumo-eacc')}, git {git.get('commit', 'n/a')[:12]}"
              f"{' (dirty tree)' if git.get('dirty') else ''}; SUMO {res['versions'].get('sumo')}; "
              f"MPC solver {cfg.get('solver_used') or 'n/a'} (requested: {cfg.get('solver') or 'default'}).")
+    gits = sorted({(r["git"].get("commit", "")[:12], bool(r["git"].get("dirty"))) for r in runs.values() if r.get("git")})
+    if gits:
+        L.append("Runs made at git " + ", ".join(f"{c}{' + uncommitted changes' if d else ''}" for c, d in gits)
+                 + " (the code each run's process loaded; see `versions` in its summary.json).")
     if res.get("failed"):
         L.append("")
         L.append("**Incomplete:** " + "; ".join(f"`{f['name']}`: {f['error']}" for f in res["failed"]))
@@ -710,6 +720,11 @@ def reproduce(out: Path, quick: bool = False, workers: int = 2, solver: str | No
     figs, fig_notes, crossings = make_figures(specs, outcomes, traces, out)
     solver_used = next((r.get("solver") for n, r in res["runs"].items() if n.startswith("t2_hmpc") and r.get("solver")),
                        None)
+    walls = [r.get("wall_s") for r in res["runs"].values() if r.get("wall_s")]
+    ends = [(r["finished_unix"], r["wall_s"]) for r in res["runs"].values() if r.get("finished_unix") and r.get("wall_s")]
+    runs_time = {"sum_wall_s": round(sum(walls), 1) if walls else None, "max_wall_s": max(walls) if walls else None,
+                 "span_s": round(max(e for e, _ in ends) - min(e - w for e, w in ends), 1)
+                 if len(ends) == len(walls) and ends else None}
     failed = [{"name": n, "error": r.get("error") or r["status"]} for n, r in res["runs"].items()
               if r["status"] not in ("done", "reused")]
     res.update({
@@ -725,7 +740,7 @@ def reproduce(out: Path, quick: bool = False, workers: int = 2, solver: str | No
             "until_cap_s": until_cap, "started_utc": started,
             "finished_utc": datetime.now(timezone.utc).isoformat(timespec="seconds"),
             "wall_s": round(time.monotonic() - t_start, 1), "machine": machine,
-            "load_avg_at_end": machine_info()["load_avg_1_5_15"],
+            "load_avg_at_end": machine_info()["load_avg_1_5_15"], "runs_time": runs_time,
             "mpc_settings": MPCSettings().to_dict(), "runs": [asdict(s) for s in specs],
             "savings_definition": "(reference - host) / reference * 100, engine-model fuel_g; reference = "
                                   "preceding vehicle (Table I), baseline (Table II)",

@@ -509,6 +509,8 @@ def plot_speed(series: dict[str, pd.DataFrame], path: Path, title: str = "") -> 
     ax.set_xlabel("time [s]")
     ax.set_ylabel("speed [km/h]")
     ax.set_title(title or "Speed")
+    lo, hi = ax.get_ylim()
+    ax.set_ylim(min(lo, 0.0), hi * 1.2)   # room for the legend above the speed limit
     ax.legend(loc="upper right", fontsize=8)
     ax.grid(alpha=0.3)
     return _save(fig, path)
