@@ -34,6 +34,9 @@ class FixedLight:
             st = self.state(t)
             end_x = self.green_s if st == "G" else (self.green_s + self.amber_s if st == "Y" else self.cycle_s)
             dur = end_x - x
+            if dur <= 1e-9:  # t sits on a phase boundary up to rounding: step past it
+                t += 1e-6
+                continue
             out.append(SignalWindow(t - now, t - now + dur, st))
             t += dur
         return tuple(out)
