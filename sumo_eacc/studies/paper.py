@@ -456,8 +456,8 @@ def report_markdown(res: dict) -> str:
                f"{cfg['mpc_settings']['sensor_range_m']} m; no per-scenario tuning (the corridor's scenario file "
                "sets only dwell_s = 10).")
     L.append(f"- **Machine** — {m['cpu_model']} ({_f(m.get('cpu_mhz'), 0)} MHz), {m['logical_cpus']} logical CPUs ({m['usable_cpus']} usable), "
-             f"{m.get('mem_gb')} GB RAM, load average at start {m.get('load_avg_1_5_15')}, at the end "
-             f"{cfg.get('load_avg_at_end')} (shared machine: other "
+             f"{m.get('mem_gb')} GB RAM, load average when this report was made {m.get('load_avg_1_5_15')} (during "
+             f"the runs see the CPU share per run below; shared machine: other "
              f"jobs ran at the same time), {m['platform']}, Python {m['python']}.")
     L.append("")
     L.append("## Table I — vehicle following (N = 8)")
@@ -559,6 +559,12 @@ def report_markdown(res: dict) -> str:
              f"{s['bus_stops_missed']}, emergency brakes (safety supervisor clamps) {s['emergency_brakes']}, "
              f"SUMO overrides {s['sumo_overrides']}, teleports {s['teleports']}, controller fallbacks {s['fallbacks']} "
              f"({s['runs_counted']} runs).")
+    ov = {n: r.get("sumo_overrides") for n, r in runs.items() if r.get("sumo_overrides")}
+    if ov:
+        L.append("")
+        L.append("SUMO overrides (steps where SUMO's speed differed from the one set) in: "
+                 + ", ".join(f"`{n}` {v}" for n, v in ov.items())
+                 + ". Inspect `ev_sumo_override` in the trace (e.g. the bus vType's accel limit on launches).")
     L.append("")
     L.append("## Runs")
     L.append("")
@@ -575,7 +581,7 @@ def report_markdown(res: dict) -> str:
                  f"{_f((r.get('fallbacks') or {}).get('total'))} | {_f(r.get('collisions'))} | {_f(r.get('red_light_violations'))} | "
                  f"{_f(r.get('bus_stops_missed'))} | {_f(r.get('emergency_brakes'))} |")
     L.append("")
-    L.append("Each run folder (`runs/<name>/`) holds `summary.json`, `trace.parquet`, `spec.json` and `run.log`. "
+    L.append("Each run folder (`runs/<name>/` of the output folder; not in the docs copy) holds `summary.json`, `trace.parquet`, `spec.json` and `run.log`. "
              "CPU share = CPU time of the run's process / its wall time (n/a: not measured): below 1 the "
              "process waited for a core, and its wall-clock solve times are inflated by about 1/share.")
     L.append("")
