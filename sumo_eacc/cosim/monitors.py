@@ -13,7 +13,7 @@ be recomputed from the trace alone):
   (the one amber rule of ``spat.py``; red lights are always preceded by such a moment unless the
   light jumped straight from green to red in front of the bus).
 * ``ev_stop_served`` / ``ev_stop_missed`` — stop id. Served: SUMO registered the stop *and* the
-  whole bus stood inside [startPos, endPos] (front at endPos for a stop shorter than the bus) (SUMO also "registers" a stop after a forced
+  bus front stood inside [startPos, endPos] (SUMO also "registers" a stop after a forced
   emergency halt at the end of the lane when the bus overshot it; that counts as missed).
   Missed: the bus passed the stop's end on its lane without being served.
 * ``ev_stop_at_red`` — the bus came to a halt within 60 m before a non-green light.
@@ -139,11 +139,11 @@ class BusMonitor:
         # bus stops
         if st.stop_id:
             if st.stop_reached and st.stop_id not in self._served and st.stop_id not in self._missed:
-                # front window in which SUMO serves the stop: whole bus inside, or (stop shorter
-                # than the bus) the front at the stop's end
-                front_lo = min(st.stop_start_m + st.length_m, st.stop_end_m)
+                # SUMO registered the stop: served when the front is inside [startPos, endPos]
+                # (a bus queued behind another one at an occupied stop is registered with only
+                # its front inside); an emergency halt past the end after an overshoot is missed
                 inside = (st.lane == st.stop_lane
-                          and front_lo - STOP_TOL_M <= st.lane_pos_m <= st.stop_end_m + STOP_TOL_M)
+                          and st.stop_start_m - STOP_TOL_M <= st.lane_pos_m <= st.stop_end_m + STOP_TOL_M)
                 if inside:
                     self._served.add(st.stop_id)
                     ev["ev_stop_served"] = st.stop_id
