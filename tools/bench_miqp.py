@@ -398,18 +398,25 @@ def record_builder_instances(N, seconds_per_scenario=30.0, time_limit_ms=200.0, 
     return ctrl, records
 
 
-def bench_builder(N, seconds, scip_count, time_limit, bnb="python", no_warm=False, **settings_kw):
+def bench_builder(N, seconds, scip_count, time_limit, bnb="python", no_warm=False, relaxation=False,
+                  recs=None, **settings_kw):
     import warnings
 
     from sumo_eacc.mpc.compiled import CompiledProblem
     from sumo_eacc.mpc.miqp import DAQP_BNB
 
     t0 = time.perf_counter()
-    ctrl, recs = record_builder_instances(N, seconds, **settings_kw)
-    print(f"N={N}: recorded {len(recs)} closed-loop instances of the real builder in "
-          f"{time.perf_counter() - t0:.1f} s", flush=True)
+    if recs is None:
+        ctrl, recs = record_builder_instances(N, seconds, **settings_kw)
+        print(f"N={N}: recorded {len(recs)} closed-loop instances of the real builder in "
+              f"{time.perf_counter() - t0:.1f} s", flush=True)
+    else:
+        from sumo_eacc.mpc.controller import MPCController
+        from sumo_eacc.mpc.settings import MPCSettings
+
+        ctrl = MPCController(MPCSettings(formulation="hmpc", horizon=N, solver="DAQP_BNB", **settings_kw))
     prob = ctrl.problem
-    comp = CompiledProblem(prob.problem, DAQP_BNB(), bnb=bnb)
+    comp = CompiledProblem(prob.problem, DAQP_BNB(), bnb=bnb, relaxation=relaxation)
     wall, cpu, nodes, objs, viols, st = [], [], [], [], [], {}
     for name, inst, warm in recs:
         prob.set(inst)
@@ -422,6 +429,7 @@ def bench_builder(N, seconds, scip_count, time_limit, bnb="python", no_warm=Fals
         ok = comp.status in ("optimal", "user_limit")
         objs.append(comp.value if ok else np.nan)
         viols.append(prob.max_violation() if ok else np.nan)
+    bnb = bnb + ("+perspective" if relaxation else "")
     print(f"  DAQP_BNB[{bnb}] compiled wall: {fmt(stats_ms(wall))}")
     print(f"  DAQP_BNB[{bnb}] compiled cpu : {fmt(stats_ms(cpu))}   nodes median {np.median(nodes):.0f} "
           f"p99 {np.percentile(nodes, 99):.0f} max {max(nodes)}   {st}   max viol {np.nanmax(viols):.1e}")
@@ -436,7 +444,8 @@ def bench_builder(N, seconds, scip_count, time_limit, bnb="python", no_warm=Fals
         name, inst, warm = recs[i]
         prob.set(inst)
         t = time.perf_counter()
-        prob.problem.solve(solver=DAQP_BNB(), binary_start=None if no_warm else warm, time_limit=time_limit, bnb=bnb)
+        prob.problem.solve(solver=DAQP_BNB(), binary_start=None if no_warm else warm, time_limit=time_limit, bnb=bnb,
+                           relaxation=relaxation)
         tp.append(time.perf_counter() - t)
     print(f"  DAQP_BNB[{bnb}] prob.solve   : {fmt(stats_ms(tp))}  ({len(sub)} instances)")
     if scip_count:
@@ -473,6 +482,9 @@ def main(argv=None):
     ap.add_argument("--time-limit", type=float, default=None, help="s")
     ap.add_argument("--bnb", default="python", choices=["python", "native"])
     ap.add_argument("--no-warm", action="store_true")
+    ap.add_argument("--relaxation", action="store_true", help="perspective-cut node relaxation")
+    ap.add_argument("--load", help="replay instances pickled by --save (file pattern with {N})")
+    ap.add_argument("--save", help="pickle the recorded instances (file pattern with {N})")
     ap.add_argument("--switch", default="abs", choices=["abs", "square"])
     ap.add_argument("--block", type=int, default=0,
                     help="move-block the engine bit after this many free steps (0 = off)")
@@ -484,7 +496,13 @@ def main(argv=None):
     limit_blas_threads(1)
     for N in args.N:
         if args.family == "builder":
-            bench_builder(N, args.seconds, args.scip, args.time_limit, bnb=args.bnb, no_warm=args.no_warm)
+            import pickle
+
+            recs = pickle.load(open(args.load.format(N=N), "rb")) if args.load else None
+            recs = bench_builder(N, args.seconds, args.scip, args.time_limit, bnb=args.bnb, no_warm=args.no_warm,
+                                 relaxation=args.relaxation, recs=recs)
+            if args.save:
+                pickle.dump(recs, open(args.save.format(N=N), "wb"))
         else:
             bench_synthetic(N, args)
 

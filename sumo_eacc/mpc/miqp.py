@@ -5,29 +5,47 @@ engine bits. ``DAQP_BNB`` is a CVXPY custom solver for that class::
 
     prob.solve(solver=DAQP_BNB(), time_limit=0.1, binary_start=n_shifted)
 
-It works on CVXPY's QP standard form (min 1/2 x'Px + q'x, Ax = b, Fx <= g, lb <= x <= ub,
-boolean indices) and
+Options (keyword arguments of ``solve``): ``time_limit`` (s), ``binary_start`` (bits in the
+order of the problem's boolean entries, e.g. the shifted previous plan; evaluated first as
+incumbent), ``rel_gap`` (1e-6), ``abs_gap`` (1e-9), ``bnb`` ("python" = our depth-first B&B,
+default; "native" = DAQP's own B&B), ``branching`` ("first" = earliest fractional bit, i.e.
+earliest horizon step; "most"), ``relaxation`` (False; True = perspective-cut + binary
+envelope node relaxation, see below), ``node_limit``, ``daqp`` (dict of DAQP settings).
+``warm_start=True`` with the boolean variable's ``value`` set works as ``binary_start`` too.
 
-1. eliminates the equality constraints (dynamics) by a basic/non-basic split over continuous
-   variables, preferring variables without curvature (states, CVXPY's auxiliaries), so the
-   reduced Hessian is positive definite in the directions that matter;
-2. makes the reduced Hessian strictly positive definite without changing the MIQP: each binary
-   n gets ``rho (n^2 - n)``, which is zero at n in {0, 1} and <= 0 in between (so relaxations
-   remain valid lower bounds); continuous directions still without curvature (linear slacks)
-   get a tiny proximal weight ``delta`` (objective error <= delta/2 |x|^2, ~1e-9 relative);
-3. solves by branch & bound with DAQP, either our own depth-first search over QP relaxations
-   (``method="python"``, default: incumbents from the warm start and from rounding, pruning
-   with DAQP's dual bound ``fval_bound``, branching on the earliest fractional bit, proven gap
-   and time limit) or DAQP's native B&B (``method="native"``, binary sense flags).
+How: on CVXPY's QP standard form (min 1/2 x'Px + q'x, Ax = b, Fx <= g, lb <= x <= ub,
+boolean indices) it
 
-Statuses (``problem.status``): ``optimal`` (relative gap <= ``rel_gap``, default 1e-6),
-``user_limit`` (time/node limit hit with an incumbent: the best plan is returned, the proven
-gap is in ``problem.solver_stats.extra_stats["gap"]``), ``infeasible`` (proven, or the limit
-was hit before any incumbent -> ``infeasible_inaccurate``), ``solver_error``.
-Statistics (nodes, QP solves, bound, gap, times) are in ``solver_stats.extra_stats``.
+1. eliminates the equalities (dynamics, CVXPY's auxiliaries) by a basic/non-basic split over
+   continuous variables (basis chosen once, sparse LU per solve) and presolves: free slacks
+   without cost (e.g. a gap slack whose weight is switched off) are dropped and filled in
+   afterwards, single-variable rows become bounds;
+2. makes the reduced Hessian positive definite without changing the MIQP: each binary gets
+   ``rho (n^2 - n)`` (zero at n in {0, 1}, <= 0 between: relaxations stay lower bounds);
+   continuous directions still without curvature get a tiny ``delta`` (objective error
+   <= delta/2 |x|^2, ~1e-9 relative; the returned objective is recomputed from CVXPY's data);
+3. branch & bound with DAQP: incumbents from ``binary_start`` and root rounding (QP with the
+   bits fixed), pruning by DAQP's dual bound (``fval_bound``: a node stops as soon as its dual
+   objective exceeds the incumbent), depth first, nearer child first; the result is polished
+   by a QP with exactly integral bits, so the plan satisfies the constraints to ~1e-9.
+   ``relaxation=True``: nodes solve a tighter relaxation, exact at 0/1 points: squares of
+   semicontinuous expressions (detected: x = 0 when n = 0 via rows x <= u n, x >= l n) are
+   replaced by tangent cuts of their perspective x^2/n, and squares among binaries (the
+   switching cost zeta (n_k - n_{k-1})^2) by their convex envelope zeta |n_k - n_{k-1}|;
+   leaves are evaluated with the exact QP. Far fewer nodes, but each relaxation is an
+   LP-like QP that DAQP solves slowly: measured slower overall, hence off by default.
+
+Statuses (``problem.status``): ``optimal`` (relative gap <= ``rel_gap``), ``user_limit``
+(time/node limit with an incumbent: the best plan is returned, the proven gap is in
+``problem.solver_stats.extra_stats["gap"]``, ``bound`` the proven lower bound),
+``infeasible`` (proven), ``infeasible_inaccurate`` (limit hit before any incumbent),
+``solver_error``. ``extra_stats``: nodes, qp_solves, bound, gap, solve/setup time,
+incumbent_source (warm_start | rounding | relaxation | leaf | bnb), method.
 
 ``solve_miqp(QPData, ...)`` is the same solver without CVXPY; ``CompiledProblem`` (in
-``compiled.py``) skips CVXPY's per-solve overhead.
+``compiled.py``) skips CVXPY's per-solve overhead. ``limit_blas_threads`` (called once by
+``DAQP_BNB()``) keeps OpenBLAS single-threaded: on the shared 2-core machine multi-threaded
+BLAS made the small dense products up to 100x slower.
 """
 
 from __future__ import annotations
@@ -196,9 +214,10 @@ class Relaxation:
     bu: np.ndarray
     bl: np.ndarray
     bin_pos: np.ndarray
+    bias: float = 0.0  # value() may exceed the true relaxation bound by at most this
 
     def value(self, z):
-        return float(0.5 * z @ (self.H @ z) + self.f @ z + self.c)
+        return float(0.5 * z @ (self.H @ z) + self.f @ z + self.c - self.bias)
 
 
 def _regularize(H, f, bpz, flat, rho, delta, scale):
@@ -219,99 +238,124 @@ def _regularize(H, f, bpz, flat, rho, delta, scale):
     return H, f, 0.5 * float(w @ w)
 
 
-def _perspective_terms(qp: QPData, tol=1e-12):
-    """Separable squares 1/2 P_ii x_i^2 whose x_i vanishes with a binary (semicontinuous).
+def _pattern_hash(*mats):
+    return tuple((m.shape, hash(m.indptr.tobytes()), hash(m.indices.tobytes())) for m in mats)
 
-    x_j is "on/off with n_b" when rows x_j - u n_b <= 0 and -x_j + l n_b <= 0 (or the bound
-    x_j >= 0) exist; an auxiliary x_i = sum a_j x_j (equality with zero right-hand side) of
-    such x_j with the same n_b is too. Returns (i, b, lo, hi) arrays (x-space; range of x_i
-    when on) or None.
+
+class _PerspectiveStructure:
+    """Which squares 1/2 P_ii x_i^2 are of a semicontinuous x_i (x_i = 0 when n_b = 0).
+
+    x_j is "on/off with n_b" when rows g_j x_j + g_b n_b <= 0 bound it from above (g_j > 0)
+    and from below (g_j < 0, or the bound x_j >= 0); an auxiliary x_i = sum a_j x_j
+    (equality with zero right-hand side) of such x_j with the same n_b is too. The structure
+    is found once per sparsity pattern; the ranges of x_i (when on) are recomputed per solve.
     """
-    n = qp.n
-    isbin = np.zeros(n, bool)
-    isbin[qp.bin_idx] = True
-    P = qp.P.tocsr()
-    rn = np.diff(P.indptr)
-    diag = P.diagonal()
-    one = np.flatnonzero(rn == 1)
-    D = one[(P.indices[P.indptr[one]] == one) & (diag[one] > 0)]
-    if D.size == 0:
-        return None
-    G = qp.G.tocsr()
-    gn = np.diff(G.indptr)
-    rows2 = np.flatnonzero((gn == 2) & (np.abs(qp.h) <= tol))
-    if rows2.size == 0:
-        return None
-    st = G.indptr[rows2]
-    c1, c2 = G.indices[st], G.indices[st + 1]
-    v1, v2 = G.data[st], G.data[st + 1]
-    b1, b2 = isbin[c1], isbin[c2]
-    okr = b1 ^ b2
-    j = np.where(b2, c1, c2)[okr]
-    b = np.where(b2, c2, c1)[okr]
-    gj = np.where(b2, v1, v2)[okr]
-    gb = np.where(b2, v2, v1)[okr]
-    ratio = -gb / gj  # x_j <= ratio n_b (gj > 0) or x_j >= ratio n_b (gj < 0)
-    upper = np.full(n, np.inf)
-    lower = np.full(n, -np.inf)
-    ub_of = -np.ones(n, int)
-    lb_of = -np.ones(n, int)
-    for jj, bb, g, r in zip(j, b, gj, ratio):
-        if g > 0 and r >= 0:
-            if ub_of[jj] in (-1, bb):
-                ub_of[jj] = bb
-                upper[jj] = min(upper[jj], r)
-        elif g < 0:
-            if lb_of[jj] in (-1, bb):
-                lb_of[jj] = bb
-                lower[jj] = max(lower[jj], r)
-    onoff = -np.ones(n, int)
-    lo = np.full(n, np.nan)
-    hi = np.full(n, np.nan)
-    for jj in np.flatnonzero(ub_of >= 0):
-        bb = ub_of[jj]
-        if lb_of[jj] == bb or (lb_of[jj] == -1 and qp.lb[jj] >= 0):
-            onoff[jj] = bb
-            lo[jj] = max(lower[jj] if lb_of[jj] == bb else -np.inf, qp.lb[jj])
-            hi[jj] = min(upper[jj], qp.ub[jj])
-    # auxiliaries defined by equalities
-    A = qp.Aeq.tocsr()
-    AC = A.tocsc()
-    for i in D:
-        if onoff[i] >= 0:
-            continue
-        for r in AC.indices[AC.indptr[i]:AC.indptr[i + 1]]:
-            if abs(qp.beq[r]) > tol:
+
+    def __init__(self, qp: QPData, tol=1e-12):
+        self.ok = False
+        n = qp.n
+        isbin = np.zeros(n, bool)
+        isbin[qp.bin_idx] = True
+        P = qp.P.tocsr()
+        rn = np.diff(P.indptr)
+        one = np.flatnonzero(rn == 1)
+        D = one[P.indices[P.indptr[one]] == one]
+        G = qp.G.tocsr()
+        gn = np.diff(G.indptr)
+        rows2 = np.flatnonzero(gn == 2)
+        if D.size == 0 or rows2.size == 0:
+            return
+        st = G.indptr[rows2]
+        c1, c2 = G.indices[st], G.indices[st + 1]
+        b1, b2 = isbin[c1], isbin[c2]
+        okr = b1 ^ b2
+        self.rows = rows2[okr]
+        self.pj = np.where(b2, st, st + 1)[okr]  # data positions of the continuous entry
+        self.pb = np.where(b2, st + 1, st)[okr]
+        self.j = G.indices[self.pj]
+        self.b = G.indices[self.pb]
+        # candidate auxiliaries: diag-only squares defined by an equality
+        A = qp.Aeq.tocsr()
+        AC = A.tocsc()
+        aux = []
+        for i in D:
+            for r in AC.indices[AC.indptr[i]:AC.indptr[i + 1]]:
+                cols = A.indices[A.indptr[r]:A.indptr[r + 1]]
+                if cols.size >= 2:
+                    aux.append((i, r))
+                    break
+        self.D = D
+        self.aux = aux
+        self.ok = True
+
+    def terms(self, qp: QPData, tol=1e-12):
+        n = qp.n
+        G = qp.G.tocsr()
+        h = qp.h[self.rows]
+        gj, gb = G.data[self.pj], G.data[self.pb]
+        valid = (np.abs(h) <= tol) & (gj != 0)
+        ratio = np.where(valid, -gb / np.where(gj != 0, gj, 1.0), 0.0)
+        up = valid & (gj > 0) & (ratio >= 0)
+        lo_r = valid & (gj < 0)
+        upper = np.full(n, np.inf)
+        lower = np.full(n, -np.inf)
+        np.minimum.at(upper, self.j[up], ratio[up])
+        np.maximum.at(lower, self.j[lo_r], ratio[lo_r])
+        ub_of = -np.ones(n, int)
+        lb_of = -np.ones(n, int)
+        ub_of[self.j[up]] = self.b[up]
+        lb_of[self.j[lo_r]] = self.b[lo_r]
+        # a variable bounded by two different binaries is left alone
+        cnt_u = np.bincount(self.j[up], minlength=n)
+        same_u = np.zeros(n, bool)
+        if up.any():
+            bmin = np.full(n, n + 1)
+            bmax = np.full(n, -1)
+            np.minimum.at(bmin, self.j[up], self.b[up])
+            np.maximum.at(bmax, self.j[up], self.b[up])
+            same_u = (cnt_u > 0) & (bmin == bmax)
+        has_lo = (lb_of >= 0) & (lb_of == ub_of)
+        onoff = np.where(same_u & (has_lo | ((lb_of < 0) & (qp.lb >= 0))), ub_of, -1)
+        lo = np.where(has_lo, np.maximum(lower, qp.lb), qp.lb)
+        hi = np.minimum(upper, qp.ub)
+        A = qp.Aeq.tocsr()
+        for i, r in self.aux:
+            if onoff[i] >= 0 or abs(qp.beq[r]) > tol:
                 continue
             cols = A.indices[A.indptr[r]:A.indptr[r + 1]]
             vals = A.data[A.indptr[r]:A.indptr[r + 1]]
-            ai = vals[cols == i][0]
-            others = cols != i
-            oc, ov = cols[others], -vals[others] / ai
-            if oc.size == 0 or np.any(onoff[oc] < 0) or np.unique(onoff[oc]).size != 1:
+            sel = cols == i
+            if not sel.any():
                 continue
-            onoff[i] = onoff[oc[0]]
+            ai = vals[sel][0]
+            oc, ov = cols[~sel], -vals[~sel] / ai
+            ob = onoff[oc]
+            if ob.size == 0 or np.any(ob < 0) or np.any(ob != ob[0]):
+                continue
+            onoff[i] = ob[0]
             lo[i] = np.sum(np.where(ov > 0, ov * lo[oc], ov * hi[oc]))
             hi[i] = np.sum(np.where(ov > 0, ov * hi[oc], ov * lo[oc]))
-            break
-    sel = D[(onoff[D] >= 0)]
-    sel = sel[np.isfinite(lo[sel]) & np.isfinite(hi[sel])]
-    if sel.size == 0:
-        return None
-    return sel, onoff[sel], lo[sel], hi[sel], diag[sel]
+        D = self.D
+        diag = qp.P.diagonal()
+        sel = D[(onoff[D] >= 0) & (diag[D] > 0)]
+        sel = sel[np.isfinite(lo[sel]) & np.isfinite(hi[sel])]
+        if sel.size == 0:
+            return None
+        return sel, onoff[sel], lo[sel], hi[sel], diag[sel]
 
 
 def _perspective_relaxation(terms, qp, T, t0, kp, posz, bin_pos_y, H, f, A, gu, gl, lb, ub, flat,
                             n_cuts, theta):
     """Replace 1/2 P_ii x_i^2 by 1/2 P_ii (theta x_i^2 + (1 - theta) s_i tau_i) with
-    s_i tau_i >= 2 r x_i - r^2 n_b for cut ratios r: tangents of the perspective x_i^2 / n_b.
+    s_i tau_i >= 2 r x_i - r^2 n_b for cut ratios r: tangents of the perspective x_i^2 / n_b,
+    a lower bound of the term for fractional n_b, equal to it at n_b in {0, 1} up to the
+    tangent gap (leaves are solved with the exact objective).
     """
     idx, bidx, lo, hi, pii = terms
     nz = H.shape[0]
     ybin = -np.ones(qp.n, int)
     ybin[qp.bin_idx] = bin_pos_y
     Ti = T[idx]
-    # the term must be homogeneous in z (no offset, no dropped column)
     zneg = (posz[Ti.indices] < 0).astype(float)
     rowof = np.repeat(np.arange(idx.size), np.diff(Ti.indptr))
     good = (np.abs(t0[idx]) <= 1e-12 * (1 + np.abs(hi))) & (
@@ -325,29 +369,29 @@ def _perspective_relaxation(terms, qp, T, t0, kp, posz, bin_pos_y, H, f, A, gu, 
     bz = posz[ybin[bidx[sel]]]
     k = sel.size
     p = pii[sel]
-    sig = np.maximum(np.maximum(lo[sel] ** 2, hi[sel] ** 2), 1e-12)
+    los, his = lo[sel], hi[sel]
+    sig = np.maximum(np.maximum(los ** 2, his ** 2), 1e-12)
     H = H - (1 - theta) * (Tz.T * p) @ Tz
     H = 0.5 * (H + H.T)
     Hn = np.zeros((nz + k, nz + k))
     Hn[:nz, :nz] = H
     fn = np.concatenate([f, 0.5 * (1 - theta) * p * sig])
-    rows = []
-    for t in range(k):
-        rs = np.linspace(lo[sel][t], hi[sel][t], n_cuts)
-        for r in rs:
-            if r == 0.0:
-                continue
-            row = np.zeros(nz + k)
-            row[:nz] = 2 * r * Tz[t]
-            row[bz[t]] -= r * r
-            row[nz + t] = -sig[t]
-            rows.append(row / max(1.0, np.abs(row).max()))
-    R = np.array(rows).reshape(-1, nz + k)
+    # cut ratios: n_cuts points of [lo, hi] without 0 (tau >= 0 is the tangent at 0)
+    frac = np.linspace(0.0, 1.0, n_cuts)
+    rs = los[:, None] + (his - los)[:, None] * frac[None, :]  # k x n_cuts
+    keepr = np.abs(rs) > 1e-12 * (1 + np.abs(his[:, None]))
+    tt, cc = np.nonzero(keepr)
+    r = rs[tt, cc]
+    R = np.zeros((tt.size, nz + k))
+    R[:, :nz] = 2 * r[:, None] * Tz[tt]
+    R[np.arange(tt.size), bz[tt]] -= r * r
+    R[np.arange(tt.size), nz + tt] = -sig[tt]
+    R /= np.maximum(1.0, np.abs(R).max(axis=1))[:, None]
     An = np.vstack([np.hstack([A, np.zeros((A.shape[0], k))]), R])
     gu = np.concatenate([gu, np.zeros(R.shape[0])])
     gl = np.concatenate([gl, np.full(R.shape[0], -INF)])
     lb = np.concatenate([lb, np.zeros(k)])
-    ub = np.concatenate([ub, np.full(k, INF)])
+    ub = np.concatenate([ub, np.ones(k)])  # tau = s*tau' with tau' <= 1 at any optimum
     dn = np.diag(Hn)[:nz]
     pos = dn[dn > 1e-12]
     sc = float(np.median(pos)) if pos.size else 1.0
@@ -377,29 +421,30 @@ def _binary_envelope(H, f, A, gu, gl, lb, ub, flat, bp, scale):
     iu, ju = np.triu_indices(bp.size, 1)
     cval = Hbb[iu, ju]
     sel = np.abs(cval) > tol
-    iu, ju, cval = iu[sel], ju[sel], cval[sel]
+    iu, ju, cval = bp[iu[sel]], bp[ju[sel]], cval[sel]
     k = cval.size
-    H = H.copy()
-    H[np.ix_(bp, bp)] = 0.0
     Hn = np.zeros((nz + k, nz + k))
     Hn[:nz, :nz] = H
+    Hn[np.ix_(bp, bp)] = 0.0
     fn = np.concatenate([f, cval])
-    rows, ru, rl = [], [], []
-    for t, (i, j, c) in enumerate(zip(bp[iu], bp[ju], cval)):
-        if c < 0:
-            for q in (i, j):  # u - n_q <= 0
-                r = np.zeros(nz + k)
-                r[nz + t] = 1.0
-                r[q] = -1.0
-                rows.append(r), ru.append(0.0), rl.append(-INF)
-        else:  # n_i + n_j - u <= 1
-            r = np.zeros(nz + k)
-            r[i] = r[j] = 1.0
-            r[nz + t] = -1.0
-            rows.append(r), ru.append(1.0), rl.append(-INF)
-    An = np.vstack([np.hstack([A, np.zeros((A.shape[0], k))]), np.array(rows).reshape(-1, nz + k)])
+    neg = np.flatnonzero(cval < 0)
+    posi = np.flatnonzero(cval >= 0)
+    m_new = 2 * neg.size + posi.size
+    R = np.zeros((m_new, nz + k))
+    ru = np.zeros(m_new)
+    r0 = np.arange(neg.size)
+    R[2 * r0, nz + neg] = 1.0  # u - n_i <= 0
+    R[2 * r0, iu[neg]] = -1.0
+    R[2 * r0 + 1, nz + neg] = 1.0  # u - n_j <= 0
+    R[2 * r0 + 1, ju[neg]] = -1.0
+    r1 = 2 * neg.size + np.arange(posi.size)
+    R[r1, iu[posi]] = 1.0  # n_i + n_j - u <= 1
+    R[r1, ju[posi]] = 1.0
+    R[r1, nz + posi] = -1.0
+    ru[r1] = 1.0
+    An = np.vstack([np.hstack([A, np.zeros((A.shape[0], k))]), R])
     gu = np.concatenate([gu, ru])
-    gl = np.concatenate([gl, rl])
+    gl = np.concatenate([gl, np.full(m_new, -INF)])
     lb = np.concatenate([lb, np.zeros(k)])
     ub = np.concatenate([ub, np.ones(k)])
     flat = np.concatenate([flat, np.ones(k, bool)])
@@ -416,7 +461,8 @@ class Reducer:
     """
 
     def __init__(self, rho_rel=1e-3, delta_rel=1e-8, binary_envelope=True, perspective=True,
-                 persp_cuts=6, persp_theta=0.0):
+                 persp_cuts=3, persp_theta=0.5, extra_weight=1e-4):
+        self.extra_weight = extra_weight
         self.binary_envelope = binary_envelope
         self.perspective = perspective
         self.persp_cuts = persp_cuts
@@ -628,7 +674,11 @@ class Reducer:
         HR, fR, AR, guR, glR, lbR, ubR, flatR = H.copy(), f.copy(), GAk, gu, gl, lbK, ubK, flatz
         n_persp = n_pairs = 0
         if relax and self.perspective and bpz.size:
-            terms = _perspective_terms(qp)
+            pkey2 = (_pattern_hash(qp.P.tocsr(), qp.G.tocsr(), qp.Aeq.tocsr()), tuple(qp.bin_idx.tolist()))
+            if getattr(self, "_persp_key", None) != pkey2:
+                self._persp = _PerspectiveStructure(qp)
+                self._persp_key = pkey2
+            terms = self._persp.terms(qp) if self._persp.ok else None
             if terms is not None:
                 HR, fR, AR, guR, glR, lbR, ubR, flatR, n_persp = _perspective_relaxation(
                     terms, qp, T, t0, kp, posz, self.bin_pos_y_of(qp), HR, fR, AR, guR, glR, lbR, ubR,
@@ -637,9 +687,17 @@ class Reducer:
             HR, fR, AR, guR, glR, lbR, ubR, flatR, n_pairs = _binary_envelope(
                 HR, fR, AR, guR, glR, lbR, ubR, flatR, bpz, scale)
         if n_persp or n_pairs:
+            # the added variables live in [0, 1]: a real weight on them keeps DAQP's LDP well
+            # conditioned; the bound is corrected by its largest possible effect
+            extra = np.arange(H.shape[0], HR.shape[0])
+            d_extra = self.extra_weight * scale
+            flatR = flatR.copy()
+            flatR[extra] = False
+            HR[extra, extra] += d_extra
             HR, fR, vvR = _regularize(HR, fR, bpz, flatR, rho, delta, scale)
             rel = Relaxation(H=np.ascontiguousarray(HR), f=fR, c=c, vv=vvR, A=np.ascontiguousarray(AR),
-                             bu=np.concatenate([ubR, guR]), bl=np.concatenate([lbR, glR]), bin_pos=bpz)
+                             bu=np.concatenate([ubR, guR]), bl=np.concatenate([lbR, glR]), bin_pos=bpz,
+                             bias=0.5 * d_extra * extra.size)
         tm.append(time.perf_counter())
         self.last_timing = np.diff(tm)
         return Reduced(H=np.ascontiguousarray(HE), f=fE, c=c, vv=vvE, A=np.ascontiguousarray(GAk),
@@ -746,7 +804,7 @@ class _QP:
         fb = INF
         if bound is not None and np.isfinite(bound):
             # DAQP compares its dual objective in units of (QP objective + vv); keep a margin
-            fb = bound - red.c + red.vv + 1e-9 * max(1.0, abs(red.vv))
+            fb = bound - red.c + getattr(red, "bias", 0.0) + red.vv + 1e-9 * max(1.0, abs(red.vv))
         if fb != self._bound_on:
             self.m.settings = {"fval_bound": fb}
             self._bound_on = fb

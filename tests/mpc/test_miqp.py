@@ -28,6 +28,9 @@ KINDS = ("follow", "red", "green-wave", "bus-stop", "free")
 
 
 def scip_value(problem):
+    """SCIP's optimum. Note: SCIP accepts binaries within 1e-6 of 0/1, which with the big
+    coefficients of the power cuts can give values slightly *below* the exact optimum with
+    constraint violations ~1e-3 (seen on closed-loop instances); these instances agree."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         problem.solve(solver=cp.SCIP, **SCIP_OPTS)
@@ -62,13 +65,16 @@ def hmpc8():
     return MPCController(MPCSettings(formulation="hmpc", horizon=8, solver="DAQP_BNB"))
 
 
-@pytest.mark.parametrize("bnb", ["python", "native"])
-def test_equals_scip_on_synthetic_closed_loop_instances(family, bnb):
+VARIANTS = [dict(bnb="python"), dict(bnb="native"), dict(bnb="python", relaxation=True)]
+
+
+@pytest.mark.parametrize("opts", VARIANTS, ids=["python", "native", "perspective"])
+def test_equals_scip_on_synthetic_closed_loop_instances(family, opts):
     fam, sets = family
     for kw, warm in sets:
         fam.set(**kw)
         ref = scip_value(fam.problem)
-        fam.problem.solve(solver=DAQP_BNB(), bnb=bnb)
+        fam.problem.solve(solver=DAQP_BNB(), **opts)
         assert fam.problem.status == cp.OPTIMAL
         x = fam.values()
         assert fam.violation(x) < 1e-5
@@ -84,11 +90,11 @@ def test_equals_scip_on_builder_instances(hmpc8, kind):
         inst, *_ = hmpc8.build_instance(observation(kind, seed=seed))
         prob.set(inst)
         ref = scip_value(prob.problem)
-        for bnb in ("python", "native"):
-            prob.problem.solve(solver=DAQP_BNB(), bnb=bnb)
+        for opts in VARIANTS:
+            prob.problem.solve(solver=DAQP_BNB(), **opts)
             assert prob.problem.status == cp.OPTIMAL
             assert prob.max_violation() < 1e-5
-            assert rel(prob.problem.value, ref) < 1e-6, (kind, seed, bnb, prob.problem.value, ref)
+            assert rel(prob.problem.value, ref) < 1e-6, (kind, seed, opts, prob.problem.value, ref)
             st = prob.problem.solver_stats.extra_stats
             assert st["nodes"] >= 1 and st["gap"] <= 1e-6
 
@@ -104,8 +110,8 @@ def test_warm_start_does_not_change_the_optimum(hmpc8):
     starts = [n_opt, np.r_[n_opt[1:], n_opt[-1]], np.zeros(8), np.ones(8)] + \
         [rng.integers(0, 2, 8) for _ in range(3)]
     for start in starts:
-        for bnb in ("python", "native"):
-            prob.problem.solve(solver=DAQP_BNB(), binary_start=start, bnb=bnb)
+        for opts in VARIANTS:
+            prob.problem.solve(solver=DAQP_BNB(), binary_start=start, **opts)
             assert prob.problem.status == cp.OPTIMAL
             assert rel(prob.problem.value, best) < 1e-6
     # the warm start is used as first incumbent when it is feasible
@@ -119,8 +125,8 @@ def test_infeasible_instance_is_reported_not_raised(hmpc8):
     inst.d0_m = 0.5  # far inside the hard safe gap, lead standing: infeasible
     inst.vp_mps = np.zeros_like(inst.vp_mps)
     prob.set(inst)
-    for bnb in ("python", "native"):
-        prob.problem.solve(solver=DAQP_BNB(), bnb=bnb)
+    for opts in VARIANTS:
+        prob.problem.solve(solver=DAQP_BNB(), **opts)
         assert prob.problem.status in (cp.INFEASIBLE, cp.INFEASIBLE_INACCURATE)
     r = solvers.solve(prob, "DAQP_BNB")
     assert not r.usable and r.group == solvers.INFEASIBLE
