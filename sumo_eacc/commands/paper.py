@@ -17,7 +17,7 @@ from ..errors import InputError
 def add_arguments(parser):
     parser.add_argument("--out", required=True, metavar="DIR", help="output folder (runs reused on rerun)")
     parser.add_argument("--quick", action="store_true",
-                        help="short smoke version: runs capped at 200 s, N=25 at a few dozen steps")
+                        help="short smoke version: runs capped at 150 s, N=25 at 8 s (about two dozen steps)")
     parser.add_argument("--workers", default="2", metavar="K", help="simulations in parallel (default 2)")
     parser.add_argument("--solver", default=None, metavar="NAME",
                         help="HMPC-EACC solver (default: fastest exact installed); the baseline keeps its default")

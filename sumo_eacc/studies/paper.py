@@ -48,12 +48,14 @@ import numpy as np
 from ..errors import InputError
 from .compare import RunOutcome, RunSpec, _atomic_write, execute_runs, savings_pct
 
-QUICK_UNTIL_S = 200.0
+QUICK_UNTIL_S = 150.0
 QUICK_N25_UNTIL_S = 8.0
 FULL_N25_UNTIL_S = 12.0      # N = 25: 1-12 s per step here (exact B&B): the first 45 steps only
 #: execution order (longest first, so the pool stays busy); the report keeps the table order
 EXEC_ORDER = ("t2_hmpc_n15", "t2_hmpc_n8", "t1_pmpc_n8", "t1_ftmpc_n8", "t2_baseline_n15", "t2_baseline_n8",
               "t3_hmpc_n25")
+EXEC_ORDER_QUICK = ("t2_hmpc_n15", "t3_hmpc_n25", "t2_hmpc_n8", "t1_pmpc_n8", "t1_ftmpc_n8", "t2_baseline_n15",
+                    "t2_baseline_n8")
 #: Solver time limit per step of the N = 15 HMPC-EACC corridor run (the 200 ms sample time minus
 #: the problem update). Without it the exact B&B took ≈2.5 s per step on average once the bus
 #: drove (2 shared cores): a 6200-step run would take hours. N = 8 runs have no limit; the N = 25
@@ -705,7 +707,8 @@ def reproduce(out: Path, quick: bool = False, workers: int = 2, solver: str | No
     specs = plan_runs(quick=quick, solver=solver, until_cap=until_cap)
     log(f"sumo-eacc paper: {len(specs)} runs into {out}/runs ({'quick' if quick else 'full'}; "
         f"machine {machine['cpu_model']}, {machine['usable_cpus']} cores)")
-    order = sorted(specs, key=lambda s: EXEC_ORDER.index(s.name) if s.name in EXEC_ORDER else len(EXEC_ORDER))
+    eo = EXEC_ORDER_QUICK if quick else EXEC_ORDER
+    order = sorted(specs, key=lambda s: eo.index(s.name) if s.name in eo else len(eo))
     outcomes = execute_runs(order, out / "runs", workers=workers, runner=runner, log=log)
     traces = {}
     for s in specs:
