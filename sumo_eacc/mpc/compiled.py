@@ -118,7 +118,7 @@ class CompiledProblem:
                          rel_gap=o.get("rel_gap", 1e-6), abs_gap=o.get("abs_gap", 1e-9),
                          method=o.get("bnb", "python"), node_limit=o.get("node_limit"),
                          reducer=self.reducer, branching=o.get("branching", "first"),
-                         settings=o.get("daqp"), relaxation=o.get("relaxation", False))
+                         settings=o.get("daqp"), relaxation=o.get("relaxation", "auto"))
         t2 = time.perf_counter()
         inv = self.inverse_data[-1]
         (inv.inverse_data if hasattr(inv, "inverse_data") else inv)[s.OFFSET] = offset

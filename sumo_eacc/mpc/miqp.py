@@ -9,8 +9,9 @@ Options (keyword arguments of ``solve``): ``time_limit`` (s), ``binary_start`` (
 order of the problem's boolean entries, e.g. the shifted previous plan; evaluated first as
 incumbent), ``rel_gap`` (1e-6), ``abs_gap`` (1e-9), ``bnb`` ("python" = our depth-first B&B,
 default; "native" = DAQP's own B&B), ``branching`` ("first" = earliest fractional bit, i.e.
-earliest horizon step; "most"), ``relaxation`` (False; True = perspective-cut + binary
-envelope node relaxation, see below), ``node_limit``, ``daqp`` (dict of DAQP settings).
+earliest horizon step; "most"), ``relaxation`` ("auto" = on from 10 binaries; True/False:
+perspective-cut + binary envelope node relaxation, see below), ``node_limit``, ``daqp``
+(dict of DAQP settings).
 ``warm_start=True`` with the boolean variable's ``value`` set works as ``binary_start`` too.
 
 How: on CVXPY's QP standard form (min 1/2 x'Px + q'x, Ax = b, Fx <= g, lb <= x <= ub,
@@ -32,8 +33,9 @@ boolean indices) it
    semicontinuous expressions (detected: x = 0 when n = 0 via rows x <= u n, x >= l n) are
    replaced by tangent cuts of their perspective x^2/n, and squares among binaries (the
    switching cost zeta (n_k - n_{k-1})^2) by their convex envelope zeta |n_k - n_{k-1}|;
-   leaves are evaluated with the exact QP. Far fewer nodes, but each relaxation is an
-   LP-like QP that DAQP solves slowly: measured slower overall, hence off by default.
+   leaves are evaluated with the exact QP. Far fewer nodes (N=25 closed loop: median 19
+   instead of 700+), each a bigger QP: off by default below 10 binaries (N=8), where the
+   plain relaxation is slightly faster at the median.
 
 Statuses (``problem.status``): ``optimal`` (relative gap <= ``rel_gap``), ``user_limit``
 (time/node limit with an incumbent: the best plan is returned, the proven gap is in
@@ -63,6 +65,7 @@ from cvxpy.reductions.solution import Solution, failure_solution
 from cvxpy.reductions.solvers.qp_solvers.qp_solver import QpSolver
 
 INF = 1e30  # DAQP's infinity
+AUTO_RELAXATION_BITS = 10  # relaxation="auto": perspective relaxation from this many binaries on
 _INT_TOL = 1e-6  # a relaxation value within this of 0/1 counts as integral
 
 
@@ -844,7 +847,7 @@ def _gap(ub, lb):
 
 def solve_miqp(qp: QPData, binary_start=None, time_limit=None, rel_gap=1e-6, abs_gap=1e-9,
                method="python", node_limit=None, reducer: Reducer | None = None,
-               branching="first", settings=None, relaxation=False) -> MIQPResult:
+               branching="first", settings=None, relaxation="auto") -> MIQPResult:
     """Solve the MIQP exactly (to ``rel_gap``) by branch & bound over DAQP relaxations.
 
     ``binary_start``: values of the binaries (in ``qp.bin_idx`` order), e.g. the shifted
@@ -854,7 +857,9 @@ def solve_miqp(qp: QPData, binary_start=None, time_limit=None, rel_gap=1e-6, abs
     """
     t_start = time.perf_counter()
     reducer = reducer or Reducer()
-    red = reducer.reduce(qp, relax=relaxation and method == "python")
+    if relaxation == "auto":  # measured: pays off from ~10 bits on (N = 15, 25), not at N = 8
+        relaxation = qp.bin_idx.size >= AUTO_RELAXATION_BITS
+    red = reducer.reduce(qp, relax=bool(relaxation) and method == "python")
     nb = red.bin_pos.size
     t_setup = time.perf_counter() - t_start
     deadline = t_start + time_limit if time_limit else np.inf
@@ -1080,7 +1085,7 @@ class DAQP_BNB(QpSolver):
                           rel_gap=opts.get("rel_gap", 1e-6), abs_gap=opts.get("abs_gap", 1e-9),
                           method=opts.get("bnb", "python"), node_limit=opts.get("node_limit"),
                           reducer=red, branching=opts.get("branching", "first"),
-                          settings=opts.get("daqp"), relaxation=opts.get("relaxation", False))
+                          settings=opts.get("daqp"), relaxation=opts.get("relaxation", "auto"))
 
     def invert(self, res: MIQPResult, inverse_data):
         status = self.STATUS.get(res.status, s.SOLVER_ERROR)
