@@ -429,7 +429,7 @@ def bench_builder(N, seconds, scip_count, time_limit, bnb="python", no_warm=Fals
         ok = comp.status in ("optimal", "user_limit")
         objs.append(comp.value if ok else np.nan)
         viols.append(prob.max_violation() if ok else np.nan)
-    bnb = bnb + ("+perspective" if relaxation else "")
+    bnb = bnb + {"auto": "+auto", True: "+perspective", False: ""}[relaxation]
     print(f"  DAQP_BNB[{bnb}] compiled wall: {fmt(stats_ms(wall))}")
     print(f"  DAQP_BNB[{bnb}] compiled cpu : {fmt(stats_ms(cpu))}   nodes median {np.median(nodes):.0f} "
           f"p99 {np.percentile(nodes, 99):.0f} max {max(nodes)}   {st}   max viol {np.nanmax(viols):.1e}")
@@ -482,7 +482,8 @@ def main(argv=None):
     ap.add_argument("--time-limit", type=float, default=None, help="s")
     ap.add_argument("--bnb", default="python", choices=["python", "native"])
     ap.add_argument("--no-warm", action="store_true")
-    ap.add_argument("--relaxation", action="store_true", help="perspective-cut node relaxation")
+    ap.add_argument("--relaxation", default="auto", choices=["auto", "on", "off"],
+                    help="perspective-cut node relaxation (auto: from 10 binaries)")
     ap.add_argument("--load", help="replay instances pickled by --save (file pattern with {N})")
     ap.add_argument("--save", help="pickle the recorded instances (file pattern with {N})")
     ap.add_argument("--switch", default="abs", choices=["abs", "square"])
@@ -500,7 +501,7 @@ def main(argv=None):
 
             recs = pickle.load(open(args.load.format(N=N), "rb")) if args.load else None
             recs = bench_builder(N, args.seconds, args.scip, args.time_limit, bnb=args.bnb, no_warm=args.no_warm,
-                                 relaxation=args.relaxation, recs=recs)
+                                 relaxation={"auto": "auto", "on": True, "off": False}[args.relaxation], recs=recs)
             if args.save:
                 pickle.dump(recs, open(args.save.format(N=N), "wb"))
         else:
