@@ -50,6 +50,7 @@ from .compare import RunOutcome, RunSpec, _atomic_write, execute_runs, savings_p
 
 QUICK_UNTIL_S = 150.0
 QUICK_N25_UNTIL_S = 8.0
+QUICK_N25_TIME_LIMIT_MS = 2000.0   # quick only: single N=25 B&B steps took up to 38 s (bounds the smoke run)
 FULL_N25_UNTIL_S = 12.0      # N = 25: 1-12 s per step here (exact B&B): the first 45 steps only
 #: execution order (longest first, so the pool stays busy); the report keeps the table order
 EXEC_ORDER = ("t2_hmpc_n15", "t2_hmpc_n8", "t1_pmpc_n8", "t1_ftmpc_n8", "t2_baseline_n15", "t2_baseline_n8",
@@ -121,7 +122,8 @@ def plan_runs(quick: bool = False, solver: str | None = None, until_cap: float |
                           purpose=f"Table II: HMPC-EACC N={n} on the corridor",
                           solver_time_limit_ms=N15_TIME_LIMIT_MS if n == 15 else None)]
     specs.append(RunSpec("t3_hmpc_n25", cor, "hmpc", 25, "pmpc", solver, cap(t3_until),
-                         purpose="Table III: HMPC-EACC N=25 computation time"))
+                         purpose="Table III: HMPC-EACC N=25 computation time",
+                         solver_time_limit_ms=QUICK_N25_TIME_LIMIT_MS if quick else None))
     return specs
 
 
