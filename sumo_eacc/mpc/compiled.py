@@ -19,6 +19,7 @@ Example::
 from __future__ import annotations
 
 import time
+import warnings
 
 import numpy as np
 import scipy.sparse as sp
@@ -123,7 +124,9 @@ class CompiledProblem:
         inv = self.inverse_data[-1]
         (inv.inverse_data if hasattr(inv, "inverse_data") else inv)[s.OFFSET] = offset
         try:
-            self.problem.unpack_results(res, self.chain, self.inverse_data)
+            with warnings.catch_warnings():  # CVXPY warns "may be inaccurate" on user_limit
+                warnings.filterwarnings("ignore", message="Solution may be inaccurate")
+                self.problem.unpack_results(res, self.chain, self.inverse_data)
         except SolverError:
             self.problem._status = s.SOLVER_ERROR
         self.result = res
