@@ -59,6 +59,7 @@ class VehicleConstants:
     aero_slope_kN_per_mps: float
     aero_offset_kN: float
     brake_max_kN: float
+    accel_max_mps2: float
     stop_chords: tuple[tuple[float, float, float], ...]  # (d_from, v_from, slope): v ≤ v_from + slope (s − d_from)
 
 
@@ -172,6 +173,7 @@ class MPCProblem:
             s[1:] == s[:-1] - dt / 2 * (v[:-1] + v[1:]),
             v[1:] >= p["v_min"], v[1:] <= p["v_max"],
             B <= const.brake_max_kN,
+            v[1:] - v[:-1] <= const.accel_max_mps2 * dt,           # the bus's max acceleration
             d[1:] >= d_min_m + h_s_s * v[1:],                     # hard safe gap (eq. 7j)
             d[1:] <= d_max_m + h_c_s * v[1:] + e3,                # soft desired gap (eq. 7k)
             s[1:] >= 0,                                           # never past an active stop line

@@ -33,6 +33,8 @@ log = logging.getLogger(__name__)
 
 #: Distance beyond which the stop-line pull ζ5 is scaled down as (STOP_PULL_M / s0)².
 STOP_PULL_M = 15.0
+#: Below this predicted speed a horizon step counts as standing (no rolling/uphill resistance).
+STANDSTILL_MPS = 0.1
 #: Front of the bus this far before the end of a bus stop (it must halt inside the stop).
 BUS_STOP_END_MARGIN_M = 1.0
 
@@ -101,6 +103,7 @@ class MPCController:
         self.const = VehicleConstants(
             dt_s=s.dt_s, m_eq_t=m_eq_t, aero_slope_kN_per_mps=k_aero * aero.p1,
             aero_offset_kN=k_aero * aero.p2, brake_max_kN=s.max_brake_decel_mps2 * m_eq_t,
+            accel_max_mps2=s.max_accel_mps2,
             stop_chords=stop_chords(s.comfort_decel_mps2, max(s.max_speed_mps, 1.0) * 1.25))
         self.solver, form = _resolve_solver(s)
         common = (self.const, s.weights, s.d_min_m, s.h_s_s, s.d_max_m, s.h_c_s, s.delta_ft_max_N / 1000.0,
@@ -188,6 +191,10 @@ class MPCController:
         p = self.model.params
         resist_kN = (p.rolling_coefficient * p.mass_kg * p.gravity_m_s2 * np.cos(grade)
                      + p.mass_kg * p.gravity_m_s2 * np.sin(grade)) / 1000.0
+        # A standing bus is held by static friction / its brakes: resistance cannot push it
+        # backwards (else standing still needs traction, i.e. the engine on). Downhill forces
+        # that would roll it forward stay and must be braked.
+        resist_kN = np.where(prev_v[:-1] < STANDSTILL_MPS, np.minimum(resist_kN, 0.0), resist_kN)
         gears = np.array([self.model.gear_for_speed(float(v)) for v in prev_v[:-1]])
         g = gear_arrays(self.model.gears, gears)
 

@@ -59,6 +59,7 @@ class MPCSettings:
     sensor_range_m: float = 100.0   # paper: follow while the leader is within 100 m
     delta_ft_max_N: float = 1500.0  # ΔF_t,max per step (comfort)
     max_brake_decel_mps2: float = 3.0   # brake limit F_b,max / m_eq
+    max_accel_mps2: float = 1.0         # the bus vType's accel (SUMO caps launches there; comfort)
     comfort_decel_mps2: float = 1.5     # terminal "can still stop" constraint of the MPC
     stop_line_margin_m: float = 0.3     # aim the front this far before a red stop line
     stop_tolerance_m: float = 0.5       # d_m of eq. 8: "close to the line"

@@ -67,3 +67,22 @@ def test_dwell_holds_the_bus():
     obs = Observation(0.0, 0.0, 0.0, np.array([0.0, 100.0]), np.zeros(2), np.full(2, 13.9), dwell_remaining_s=5.0)
     cmd = c.step(obs)
     assert cmd.speed_mps == 0.0 and cmd.mode == "dwell"
+
+
+@pytest.mark.parametrize("grade", [0.0, 0.03])
+def test_standing_behind_a_stopped_lead_switches_the_engine_off(grade):
+    """Rolling/uphill resistance must not push a standing bus backwards (else it needs traction)."""
+    from sumo_eacc.mpc.observation import LeaderObs
+
+    c = make_controller("hmpc", horizon=8)
+    obs = Observation(0.0, 0.0, 0.0, np.array([0.0, 5000.0]), np.full(2, grade), np.full(2, 13.9),
+                      leader=LeaderObs("lead", 4.2, 0.0, 0.0, np.zeros(12)))
+    cmds = [c.step(obs) for _ in range(3)]
+    assert not any(cmd.engine_on for cmd in cmds)
+    assert all(cmd.speed_mps <= 1e-6 and cmd.fallback_level == 0 for cmd in cmds)
+
+
+def test_acceleration_is_limited_to_the_bus_accel():
+    c = make_controller("hmpc", horizon=8)
+    A = run_closed_loop(c, 10.0, bus_v0=0.0, speed_limit_mps=13.9).arrays()
+    assert A["a"].max() <= c.settings.max_accel_mps2 + 1e-6
