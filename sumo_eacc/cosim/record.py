@@ -118,8 +118,7 @@ def _vehicle_summary(df: pd.DataFrame, dt: float, density: float) -> dict:
     hbefa = float(np.nansum(df["fuel_hbefa_g_s"].to_numpy())) * dt
     margin = df["gap_margin_m"].to_numpy()
     margin = margin[np.isfinite(margin)]
-    solve = df["solve_ms"].to_numpy()
-    solve = solve[np.isfinite(solve)]
+    solve = _solved_ms(df)
     levels = df["fallback_level"].to_numpy()
     by_level = {str(k): int((levels == k).sum()) for k in (1, 2, 3)}
     served = [s for s in df["ev_stop_served"] if s]
@@ -169,6 +168,15 @@ _SUM_KEYS = ("distance_km", "fuel_g", "fuel_hbefa_g", "engine_off_time_s", "coll
              "cut_ins", "leader_vanished", "program_changes")
 
 
+def _solved_ms(df: pd.DataFrame) -> np.ndarray:
+    """Controller step times of the steps it actually solved (dwell steps are "skipped", 0 ms)."""
+    solve = df["solve_ms"].to_numpy(dtype=float)
+    keep = np.isfinite(solve)
+    if "solver_status" in df:
+        keep &= (df["solver_status"].astype(str) != "skipped").to_numpy()
+    return solve[keep]
+
+
 def summarize(trace: pd.DataFrame, config: dict, versions: dict | None = None) -> dict:
     """The run summary, from the trace and the run config only (see module doc).
 
@@ -196,8 +204,7 @@ def summarize(trace: pd.DataFrame, config: dict, versions: dict | None = None) -
         levels = buses_df["fallback_level"].to_numpy()
         out["fallbacks"] = {"total": int((levels > 0).sum()),
                             "by_level": {str(k): int((levels == k).sum()) for k in (1, 2, 3)}}
-        solve = buses_df["solve_ms"].to_numpy()
-        solve = solve[np.isfinite(solve)]
+        solve = _solved_ms(buses_df)
         out["solve_ms"] = {"median": _f(np.median(solve)) if len(solve) else None,
                            "p95": _f(np.percentile(solve, 95)) if len(solve) else None,
                            "max": _f(solve.max()) if len(solve) else None}
