@@ -27,7 +27,7 @@ d_{k+1} = d_k + ΔT/2 (v_p,k + v_p,k+1 − v_k − v_k+1), s_{k+1} = s_k − ΔT
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import cvxpy as cp
 import numpy as np
@@ -131,7 +131,6 @@ class Plan:
     stop_m: np.ndarray          # N+1
     objective: float = float("nan")
     status: str = "optimal"
-    extra: dict = field(default_factory=dict)
 
 
 class MPCProblem:

@@ -123,16 +123,11 @@ class MPCController:
         self.last_result: solvers.SolveResult | None = None
 
     # ------------------------------------------------------------------------------------------
-    def _set_speed(self, obs: Observation) -> float:
-        s = self.settings
-        limit = float(obs.speed_limit_at(np.array([0.0]))[0])
-        return min(s.set_speed_mps or limit, limit, s.max_speed_mps)
-
     def _stop_target(self, obs: Observation, v_cap: float) -> tuple[StopTarget | None, float, str]:
         """The active stop (if any), the reference speed for free driving, and a mode tag."""
         s = self.settings
         v = max(obs.speed_mps, 0.0)
-        set_speed = self._set_speed(obs)
+        set_speed = min(s.set_speed_mps or v_cap, v_cap)  # v_cap = min(limit here, bus top speed)
         targets: list[StopTarget] = []
         bs = obs.bus_stop
         if bs is not None and bs.distance_to_end_m <= s.stop_lookahead_m and bs.distance_to_end_m > -1.0:
