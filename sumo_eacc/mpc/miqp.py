@@ -7,11 +7,12 @@ engine bits. ``DAQP_BNB`` is a CVXPY custom solver for that class::
 
 Options (keyword arguments of ``solve``): ``time_limit`` (s), ``binary_start`` (bits in the
 order of the problem's boolean entries, e.g. the shifted previous plan; evaluated first as
-incumbent), ``rel_gap`` (1e-6), ``abs_gap`` (1e-9), ``bnb`` ("python" = our depth-first B&B,
-default; "native" = DAQP's own B&B), ``branching`` ("first" = earliest fractional bit, i.e.
-earliest horizon step; "most"), ``relaxation`` ("auto" = on from 10 binaries; True/False:
-perspective-cut + binary envelope node relaxation, see below), ``node_limit``, ``daqp``
-(dict of DAQP settings).
+incumbent), ``rel_gap`` (1e-6), ``abs_gap`` (1e-9), ``bnb`` ("native" = DAQP's own
+depth-first B&B in C, default; "python" = ours, with the options below), ``branching``
+("first" = earliest fractional bit, i.e. earliest horizon step; "most"), ``relaxation``
+("auto" = on from 10 binaries; True/False: perspective-cut + binary envelope node
+relaxation, python B&B only, see below), ``node_limit`` (python), ``daqp`` (dict of DAQP
+settings).
 ``warm_start=True`` with the boolean variable's ``value`` set works as ``binary_start`` too.
 
 How: on CVXPY's QP standard form (min 1/2 x'Px + q'x, Ax = b, Fx <= g, lb <= x <= ub,
@@ -25,7 +26,12 @@ boolean indices) it
    ``rho (n^2 - n)`` (zero at n in {0, 1}, <= 0 between: relaxations stay lower bounds);
    continuous directions still without curvature get a tiny ``delta`` (objective error
    <= delta/2 |x|^2, ~1e-9 relative; the returned objective is recomputed from CVXPY's data);
-3. branch & bound with DAQP: incumbents from ``binary_start`` and root rounding (QP with the
+3. branch & bound with DAQP. Default (``bnb="native"``): DAQP's own B&B on the reduced MIQP,
+   pruned from the start by the exact value of ``binary_start`` (``fval_bound``); on a time
+   limit the best incumbent is returned with its gap to the root relaxation. Measured on the
+   recorded corridor steps it is 1.2-2x faster than the Python B&B below at N = 8 / 15 / 25
+   (median and tail), because DAQP keeps its factorization from node to node.
+   ``bnb="python"``: incumbents from ``binary_start`` and root rounding (QP with the
    bits fixed), pruning by DAQP's dual bound (``fval_bound``: a node stops as soon as its dual
    objective exceeds the incumbent), depth first, nearer child first; the result is polished
    by a QP with exactly integral bits, so the plan satisfies the constraints to ~1e-9.
@@ -65,6 +71,11 @@ from cvxpy.reductions.solution import Solution, failure_solution
 from cvxpy.reductions.solvers.qp_solvers.qp_solver import QpSolver
 
 INF = 1e30  # DAQP's infinity
+#: Default branch & bound: DAQP's own (C, depth first, hot-started node QPs). Measured on the
+#: recorded corridor steps (issue #6) it beats the Python B&B at N = 8, 15 and 25, with or
+#: without the perspective relaxation: the Python loop re-factors DAQP's working set at every
+#: node, DAQP's own B&B only adds or removes the branched bound.
+DEFAULT_BNB = "native"
 AUTO_RELAXATION_BITS = 10  # relaxation="auto": perspective relaxation from this many binaries on
 _INT_TOL = 1e-6  # a relaxation value within this of 0/1 counts as integral
 
@@ -535,13 +546,15 @@ class Reducer:
         A = qp.Aeq.tocsr()
         t0 = np.zeros(n)
         if B.size:
-            Ar = A[self.rows]
-            AB = Ar[:, B].tocsc()
-            rhs = np.column_stack([qp.beq[self.rows], Ar[:, Nn].toarray()])
+            # dense LU: the basis is at most a few hundred rows, and dense algebra on it is
+            # several times cheaper than scipy's sparse indexing and SuperLU calls
+            Ad = A[self.rows].toarray()
+            AB = Ad[:, B]
+            rhs = np.column_stack([qp.beq[self.rows], Ad[:, Nn]])
             try:
-                sol = spla.splu(AB).solve(rhs)
+                sol = sla.lu_solve(sla.lu_factor(AB, check_finite=False), rhs, check_finite=False)
                 ok = bool(np.all(np.isfinite(sol)) and np.abs(sol).max() < 1e10)
-            except RuntimeError:
+            except (ValueError, sla.LinAlgError):
                 ok = False
             if not ok:
                 if _retry:
@@ -551,28 +564,32 @@ class Reducer:
             t0[B] = sol[:, 0]
             TB = sol[:, 1:]
             TB[np.abs(TB) < 1e-14 * max(1.0, np.abs(TB).max())] = 0.0
-            stack = sp.vstack([sp.identity(ny, format="csr"), sp.csr_matrix(-TB)], format="csr")
-            T = stack[self._inv_order(n)]
+            Td = np.zeros((n, ny))
+            Td[Nn, np.arange(ny)] = 1.0
+            Td[B] = -TB
+            T = sp.csr_matrix(Td)
         else:
             T = sp.identity(n, format="csr")
         tm.append(time.perf_counter())
-        # objective over y
+        # objective over y (dense: T has a few hundred rows; sparse products cost more here)
+        Td = T.toarray() if sp.issparse(T) else T
         P = qp.P.tocsr()
-        H = (T.T @ (P @ T)).toarray()
+        PT = np.asarray(P @ Td)
+        H = Td.T @ PT
         H = 0.5 * (H + H.T)
         Pt0 = P @ t0
-        f = np.asarray(T.T @ (Pt0 + qp.q)).ravel()
+        f = Td.T @ (Pt0 + qp.q)
         c = float(0.5 * t0 @ Pt0 + qp.q @ t0 + qp.offset)
         tm.append(time.perf_counter())
         # constraints over y: G x <= h, dependent equalities, bounds of the basic variables
         blocks, rows_u, rows_l = [], [], []
         if qp.h.size:
-            blocks.append(qp.G @ T)
+            blocks.append(np.asarray(qp.G @ Td))
             rows_u.append(qp.h - qp.G @ t0)
             rows_l.append(np.full(qp.h.size, -INF))
         if self.other_rows.size:
             Ao = A[self.other_rows]
-            blocks.append(Ao @ T)
+            blocks.append(np.asarray(Ao @ Td))
             r = qp.beq[self.other_rows] - Ao @ t0
             rows_u.append(r)
             rows_l.append(r.copy())
@@ -580,24 +597,21 @@ class Reducer:
             lbB, ubB = qp.lb[B], qp.ub[B]
             fin = np.flatnonzero(np.isfinite(lbB) | np.isfinite(ubB))
             if fin.size:
-                blocks.append(T[B[fin]])
+                blocks.append(Td[B[fin]])
                 bf = B[fin]
                 rows_u.append(np.where(np.isfinite(ubB[fin]), qp.ub[bf] - t0[bf], INF))
                 rows_l.append(np.where(np.isfinite(lbB[fin]), qp.lb[bf] - t0[bf], -INF))
         if blocks:
-            GA = sp.vstack(blocks, format="csr")
+            GD = np.vstack(blocks)
             gu = np.minimum(np.concatenate(rows_u), INF)
             gl = np.maximum(np.concatenate(rows_l), -INF)
+            # drop numerical noise (cancellations) relative to each row
+            rmax = np.abs(GD).max(axis=1, initial=0.0)
+            GD[np.abs(GD) <= 1e-13 * rmax[:, None]] = 0.0
+            GA = sp.csr_matrix(GD)
         else:
             GA = sp.csr_matrix((0, ny))
             gu = gl = np.zeros(0)
-        # drop numerical noise (cancellations) relative to each row
-        if GA.nnz:
-            rmax = np.maximum.reduceat(np.abs(GA.data), GA.indptr[:-1]) if GA.nnz else None
-            rmax = np.where(np.diff(GA.indptr) > 0, rmax, 0.0)
-            rowof = np.repeat(np.arange(GA.shape[0]), np.diff(GA.indptr))
-            GA.data[np.abs(GA.data) <= 1e-13 * rmax[rowof]] = 0.0
-            GA.eliminate_zeros()
         tm.append(time.perf_counter())
         lbY = np.where(np.isfinite(qp.lb[Nn]), qp.lb[Nn], -INF)
         ubY = np.where(np.isfinite(qp.ub[Nn]), qp.ub[Nn], INF)
@@ -846,7 +860,7 @@ def _gap(ub, lb):
 
 
 def solve_miqp(qp: QPData, binary_start=None, time_limit=None, rel_gap=1e-6, abs_gap=1e-9,
-               method="python", node_limit=None, reducer: Reducer | None = None,
+               method=DEFAULT_BNB, node_limit=None, reducer: Reducer | None = None,
                branching="first", settings=None, relaxation="auto") -> MIQPResult:
     """Solve the MIQP exactly (to ``rel_gap``) by branch & bound over DAQP relaxations.
 
@@ -886,7 +900,7 @@ def solve_miqp(qp: QPData, binary_start=None, time_limit=None, rel_gap=1e-6, abs
     if red.infeasible:
         return finish("infeasible", None, np.inf, 0, 0, "")
     if method == "native":
-        return _solve_native(red, binary_start, time_limit, rel_gap, settings, finish)
+        return _solve_native(red, binary_start, time_limit, rel_gap, settings, finish, deadline)
 
     QE = _QP(red, settings)
     QR = _QP(red.rel, settings) if (red.rel is not None and relaxation) else QE
@@ -969,44 +983,66 @@ def solve_miqp(qp: QPData, binary_start=None, time_limit=None, rel_gap=1e-6, abs
     return finish("optimal", z_inc, ub, *stats, src)
 
 
-def _solve_native(red, binary_start, time_limit, rel_gap, settings, finish):
-    """DAQP's own depth-first B&B (binary sense flags on the bits' simple bounds)."""
+def _solve_native(red, binary_start, time_limit, rel_gap, settings, finish, deadline=None):
+    """DAQP's own depth-first B&B (binary sense flags on the bits' simple bounds).
+
+    The exact value of ``binary_start`` (if given) is the first incumbent; DAQP then only
+    searches for plans better than it (``fval_bound``): "nothing better" (flag -1) proves the
+    warm start optimal. On a time limit the better of DAQP's incumbent (flag 5) and the warm
+    start is returned with a proven gap against the root relaxation's bound.
+    """
     daqp = _daqp()
     nb = red.bin_pos.size
     sense = np.zeros(red.bu.size, dtype=np.int32)
     sense[red.bin_pos] = 16
     st = dict(eps_prox=0.0, rel_subopt=rel_gap)
-    if time_limit:
-        st["time_limit"] = time_limit
     st.update(settings or {})
     ub, src, z_ws, solves = np.inf, "", None, 0
     if binary_start is not None:
         bits = np.clip(np.round(np.asarray(binary_start, float).ravel()), 0, 1)
         if bits.size == nb:
-            bu = red.bu.copy()
-            bl = red.bl.copy()
-            bu[red.bin_pos] = bits
-            bl[red.bin_pos] = bits
-            z, fv, flag, _ = daqp.solve(red.H, red.f, red.A, bu, bl, np.zeros_like(sense),
-                                        eps_prox=0.0)
+            z_ws = _fixed_solve(red, bits)
             solves += 1
-            if flag == 1:
-                z_ws = np.array(z)
+            if z_ws is not None:
                 ub, src = red.value(z_ws), "warm_start"
     if np.isfinite(ub):  # the B&B's fval_bound is in objective units (it adds vv itself)
         st["fval_bound"] = ub - red.c + 1e-9 * max(1.0, abs(ub))
+    if time_limit:
+        left = (deadline - time.perf_counter()) if deadline is not None else time_limit
+        st["time_limit"] = max(left, 1e-4)
     z, fv, flag, info = daqp.solve(red.H, red.f, red.A, red.bu, red.bl, sense, **st)
     nodes = int(info.get("nodes", 0))
+    solves += nodes
     if flag == 1:
         z = np.array(z)
-        return finish("optimal", z, red.value(z), nodes, solves + nodes, "bnb")
+        return finish("optimal", z, red.value(z), nodes, solves, "bnb")
     if flag == -1:
         if z_ws is not None:  # nothing better than the warm start
-            return finish("optimal", z_ws, ub, nodes, solves + nodes, src)
-        return finish("infeasible", None, np.inf, nodes, solves + nodes, "")
+            return finish("optimal", z_ws, ub, nodes, solves, src)
+        return finish("infeasible", None, np.inf, nodes, solves, "")
+    if flag in (5, -7) or (time_limit and flag < 0):  # time limit: best incumbent, proven gap
+        z_bb = np.array(z) if flag == 5 and z is not None else None
+        best, best_src, best_val = z_ws, src, ub
+        if z_bb is not None and np.all(np.isfinite(z_bb)):
+            v = red.value(z_bb)
+            if v < best_val:
+                best, best_src, best_val = z_bb, "bnb", v
+        bound = _root_bound(red)
+        solves += 1
+        if best is None:
+            return finish("infeasible_inaccurate", None, bound, nodes, solves, "")
+        return finish("user_limit", best, bound, nodes, solves, best_src)
     if z_ws is not None:
-        return finish("user_limit", z_ws, -np.inf, nodes, solves + nodes, src)
-    return finish("infeasible_inaccurate", None, -np.inf, nodes, solves + nodes, "")
+        return finish("user_limit", z_ws, -np.inf, nodes, solves, src)
+    return finish("solver_error", None, -np.inf, nodes, solves, "")
+
+
+def _root_bound(red):
+    """Lower bound of the MIQP: its continuous relaxation (-inf if that solve fails)."""
+    daqp = _daqp()
+    z, fv, flag, _ = daqp.solve(red.H, red.f, red.A, red.bu, red.bl,
+                                np.zeros(red.bu.size, dtype=np.int32), eps_prox=0.0)
+    return red.value(np.array(z)) if flag in (1, 2) else -np.inf
 
 
 # ----------------------------------------------------------------------------- CVXPY
@@ -1083,7 +1119,7 @@ class DAQP_BNB(QpSolver):
             red = self._reducers[key] = Reducer()
         return solve_miqp(qp, binary_start=start, time_limit=opts.get("time_limit"),
                           rel_gap=opts.get("rel_gap", 1e-6), abs_gap=opts.get("abs_gap", 1e-9),
-                          method=opts.get("bnb", "python"), node_limit=opts.get("node_limit"),
+                          method=opts.get("bnb", DEFAULT_BNB), node_limit=opts.get("node_limit"),
                           reducer=red, branching=opts.get("branching", "first"),
                           settings=opts.get("daqp"), relaxation=opts.get("relaxation", "auto"))
 

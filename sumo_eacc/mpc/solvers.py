@@ -3,7 +3,8 @@
 Like CVXPY's own ``settings.py``, this module is the one place that knows which raw status
 means what. Every solve returns a ``SolveResult`` whose ``group`` is one of ``GROUPS``; a
 status alone is never trusted: ``usable`` also requires the values to satisfy the
-constraints (``MPCProblem.max_violation``) and binaries to be integral.
+constraints (``MPCProblem.max_violation``, or for ``DAQP_BNB``'s compiled path the same
+check on CVXPY's standard-form data) and binaries to be integral.
 """
 
 from __future__ import annotations
@@ -159,9 +160,13 @@ def solve(mpc_problem, solver: str, time_limit_ms: float | None = None, **extra)
     kwargs.update(extra)
     t0 = time.perf_counter()
     message = ""
+    compiled = mpc_problem.compiled() if solver == "DAQP_BNB" else None
     try:
         with _quiet_fd():
-            mpc_problem.problem.solve(solver=instance if instance is not None else solver, **kwargs)
+            if compiled is not None:  # the real-time path: CVXPY's parameter map, no re-canonicalization
+                compiled.solve(**kwargs)
+            else:
+                mpc_problem.problem.solve(solver=instance if instance is not None else solver, **kwargs)
         raw = mpc_problem.problem.status
     except (cp.error.SolverError, ValueError, ArithmeticError, RuntimeError) as exc:
         raw = cp.SOLVER_ERROR
@@ -174,7 +179,9 @@ def solve(mpc_problem, solver: str, time_limit_ms: float | None = None, **extra)
     violation = float("inf")
     objective = float("nan")
     if group in (OPTIMAL, LIMIT, INACCURATE):
-        violation = mpc_problem.max_violation()
+        # the compiled path checks the returned x against CVXPY's standard-form data (the
+        # same constraints, bounds and integrality) in a few sparse products
+        violation = compiled.violation if compiled is not None else mpc_problem.max_violation()
         value = mpc_problem.problem.value
         objective = float(value) if value is not None else float("nan")
     usable = group in (OPTIMAL, LIMIT, INACCURATE) and violation <= FEASIBILITY_TOL and objective == objective
