@@ -35,7 +35,9 @@ def add_arguments(parser):
     parser.add_argument("--formulations", default="hmpc,baseline")
     parser.add_argument("--solvers", default=None, help="comma-separated; default: every installed solver")
     parser.add_argument("--reference", default=None, help="reference solver for exactness (default SCIP)")
-    parser.add_argument("--time-limit-ms", default=None, help="per-solve time limit for the fast path")
+    parser.add_argument("--time-limit-ms", default=None,
+                        help="per-step time limit of the fast path (default: its real-time budget, 0.85 x 200 ms; "
+                             "'none' = unlimited); reference solvers are never limited")
     parser.add_argument("--json", action="store_true", help="print the JSON result")
     parser.add_argument("--out", default=None, help="write the JSON here (atomically)")
 
@@ -112,13 +114,20 @@ def _machine() -> dict:
 
 
 def replay(observations, formulation: str, horizon: int, solvers_: list[str], reference: str | None,
-           time_limit_ms: float | None) -> list[dict]:
-    """Time every solver on the same instances; exactness of each against ``reference``."""
+           time_limit_ms) -> tuple[list[dict], list[float]]:
+    """Time every solver on the same instances; exactness of the fast path against ``reference``.
+
+    ``time_limit_ms``: the fast path's limit (``controller.AUTO`` = its real-time budget,
+    None = unlimited). Returns the rows and the relative objective gaps of the steps the fast
+    path proved optimal (the exact rows); steps stopped by the limit are reported in the row
+    (count, largest proven gap, largest gap to the reference).
+    """
     from ..mpc import solvers as S
-    from ..mpc.controller import MPCController
+    from ..mpc.controller import AUTO, MPCController
     from ..mpc.settings import MPCSettings
 
     driver = MPCController(MPCSettings(formulation=formulation, horizon=horizon, solver="default"))
+    limit = driver.time_limit_ms() if time_limit_ms == AUTO else time_limit_ms
     others = {}
     for name in solvers_:
         if name == driver.solver:
@@ -129,14 +138,18 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
             continue
     times = {driver.solver: []} | {n: [] for n in others}
     optimal = {n: 0 for n in times}
-    gaps = []
+    gaps, limited_gaps, proven = [], [], []
     for obs in observations:
         inst, *_ = driver.build_instance(obs)
         base = inst.copy()
         t0 = time.perf_counter()
-        plan, res = driver.solve_instance(inst, time_limit_ms)
+        plan, res = driver.solve_instance(inst, limit)
         times[driver.solver].append((time.perf_counter() - t0) * 1000.0)
         optimal[driver.solver] += res.group == S.OPTIMAL
+        if res.group == S.LIMIT:
+            st = driver.problem.problem.solver_stats
+            extra = (st.extra_stats or {}) if st is not None else {}
+            proven.append(float(extra.get("gap", float("inf"))))
         if plan is not None:
             driver.prev_plan, driver.plan_age = plan, 0
             driver.n_applied = float(plan.engine_on[0])
@@ -153,16 +166,24 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
             if name == reference and r.usable:
                 ref_obj = r.objective
         if ref_obj is not None and res.usable:
-            gaps.append(abs(res.objective - ref_obj) / max(abs(ref_obj), 1e-9))
+            gap = abs(res.objective - ref_obj) / max(abs(ref_obj), 1e-9)
+            (gaps if res.group == S.OPTIMAL else limited_gaps).append(gap)
     rows = []
     for name, ts in times.items():
         arr = np.asarray(ts)
-        rows.append({"formulation": formulation, "horizon": horizon, "solver": name,
-                     "default_solver": name == driver.solver, "median_ms": float(np.median(arr)),
-                     "p95_ms": float(np.percentile(arr, 95)), "p99_ms": float(np.percentile(arr, 99)),
-                     "max_ms": float(arr.max()), "steps": int(arr.size),
-                     "optimal_fraction": optimal[name] / max(arr.size, 1),
-                     "max_rel_obj_gap_vs_reference": float(max(gaps)) if gaps and name == driver.solver else None})
+        fast = name == driver.solver
+        row = {"formulation": formulation, "horizon": horizon, "solver": name,
+               "default_solver": fast, "median_ms": float(np.median(arr)),
+               "p95_ms": float(np.percentile(arr, 95)), "p99_ms": float(np.percentile(arr, 99)),
+               "max_ms": float(arr.max()), "steps": int(arr.size),
+               "optimal_fraction": optimal[name] / max(arr.size, 1),
+               "time_limit_ms": limit if fast else None}
+        if fast and reference:
+            row.update(max_rel_obj_gap_vs_reference=float(max(gaps)) if gaps else None,
+                       exact_instances=len(gaps), limited_steps=len(proven),
+                       max_proven_gap_limited=float(max(proven)) if proven else None,
+                       max_rel_obj_gap_limited=float(max(limited_gaps)) if limited_gaps else None)
+        rows.append(row)
     return rows, gaps
 
 
@@ -173,11 +194,18 @@ def main(args) -> int:
         steps = int(args.steps)
         start = float(args.start)
         horizons = [int(h) for h in str(args.horizons).split(",") if h]
-        tl = float(args.time_limit_ms) if args.time_limit_ms else None
+        from ..mpc.controller import AUTO
+
+        if args.time_limit_ms is None:
+            tl = AUTO
+        elif str(args.time_limit_ms).lower() == "none":
+            tl = None
+        else:
+            tl = float(args.time_limit_ms)
     except ValueError:
-        raise InputError("--steps, --start, --horizons and --time-limit-ms must be numbers") from None
+        raise InputError("--steps, --start and --horizons must be numbers, --time-limit-ms a number or 'none'") from None
     if not (1 <= steps <= 20_000) or not horizons or any(not 2 <= h <= 60 for h in horizons) \
-            or not (0 <= start <= 3000) or (tl is not None and not 0 < tl <= 600_000):
+            or not (0 <= start <= 3000) or (isinstance(tl, float) and not 0 < tl <= 600_000):
         raise InputError("--steps must be in [1, 20000], horizons in [2, 60], --start in [0, 3000] s, "
                          "--time-limit-ms in (0, 600000]")
     formulations = [f for f in str(args.formulations).split(",") if f]

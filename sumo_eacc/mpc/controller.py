@@ -37,6 +37,12 @@ STOP_PULL_M = 15.0
 STANDSTILL_MPS = 0.1
 #: Front of the bus this far before the end of a bus stop (it must halt inside the stop).
 BUS_STOP_END_MARGIN_M = 1.0
+#: Share of the control step ΔT the exact fast path (DAQP_BNB) may search when no solver time
+#: limit is set: on expiry it returns its best plan with the proven gap. The rest of the
+#: 200 ms step covers the root bound, polishing and unpacking (measured ≤ 15 ms at N = 25).
+REALTIME_BUDGET_FRACTION = 0.85
+#: ``solve_instance``'s default: the configured limit, else the real-time budget.
+AUTO = "auto"
 
 
 @dataclass
@@ -111,6 +117,8 @@ class MPCController:
         self.problem = MPCProblem(ProblemShape(s.horizon, self.switching, form), *common)
         self.fallback_problem = MPCProblem(ProblemShape(s.horizon, False, "qcqp"), *common)
         self.fallback_solver = solvers.installed("convex")[0]
+        if self.solver == "DAQP_BNB":
+            self.problem.compiled()  # compile now, not inside the first real-time step
         self.reset()
 
     # ------------------------------------------------------------------------------------------
@@ -252,24 +260,50 @@ class MPCController:
         return out
 
     # ------------------------------------------------------------------------------------------
-    def solve_instance(self, inst: Instance, time_limit_ms: float | None = None) -> tuple[Plan | None, solvers.SolveResult]:
-        """Solve the main problem for one instance (used by the loop and by the benchmark)."""
+    def time_limit_ms(self) -> float | None:
+        """The solver time limit of a step: the setting, else the real-time budget of the fast
+        path (``REALTIME_BUDGET_FRACTION`` × ΔT); no limit for the reference solvers."""
+        s = self.settings
+        if s.solver_time_limit_ms is not None:
+            return s.solver_time_limit_ms
+        if self.solver == "DAQP_BNB":
+            return REALTIME_BUDGET_FRACTION * s.dt_s * 1000.0
+        return None
+
+    def solve_instance(self, inst: Instance, time_limit_ms: float | None | str = AUTO
+                       ) -> tuple[Plan | None, solvers.SolveResult]:
+        """Solve the main problem for one instance (used by the loop and by the benchmark).
+
+        ``time_limit_ms``: ``AUTO`` = :meth:`time_limit_ms`, None = no limit. The limit covers
+        all cut rounds of the "qp" form together.
+        """
         prob = self.problem
+        if time_limit_ms == AUTO:
+            time_limit_ms = self.time_limit_ms()
+        t_end = None if time_limit_ms is None else time.perf_counter() + time_limit_ms / 1000.0
         extra = {}
         if self.solver == "DAQP_BNB" and self.prev_plan is not None and self.switching:
             shifted = np.concatenate([self.prev_plan.engine_on[1:], self.prev_plan.engine_on[-1:]])
             extra["binary_start"] = shifted
         result = None
+        plan = None
         for _ in range(4):  # cut rounds (qp form); one round for the qcqp form
+            t_round = time.perf_counter()
+            left_ms = None if t_end is None else max((t_end - t_round) * 1000.0, 1.0)
             prob.set(inst)
-            result = solvers.solve(prob, self.solver, time_limit_ms, **extra)
-            if not result.usable:
-                return None, result
+            new = solvers.solve(prob, self.solver, left_ms, **extra)
+            if not new.usable:  # a later cut round failing keeps the earlier round's plan
+                return (plan, result) if plan is not None else (None, new)
+            result = new
             plan = prob.plan(result.group)
             if prob.shape.power_form != "qp":
                 return plan, result
             bad = self._power_violations(inst, plan)
             if not bad:
+                return plan, result
+            now = time.perf_counter()
+            if t_end is not None and t_end - now < now - t_round:  # no time for another round
+                log.info("cut rounds stopped by the time limit: P_max exceeded at %d steps", len(bad))
                 return plan, result
             for k in bad:  # replace the weaker cut of step k by the tangent at the violating point
                 row = {key: getattr(inst, key)[k] for key in ("x00", "x10", "x01", "alpha", "beta", "gamma")}
@@ -289,7 +323,7 @@ class MPCController:
                            "dwell", solve_ms=0.0, status="skipped")
         inst, mode, stop, v_ref = self.build_instance(obs)
         self.last_instance = inst
-        plan, result = self.solve_instance(inst, s.solver_time_limit_ms)
+        plan, result = self.solve_instance(inst)
         self.last_result = result
         level = 0
         if plan is None:

@@ -78,6 +78,8 @@ INF = 1e30  # DAQP's infinity
 DEFAULT_BNB = "native"
 AUTO_RELAXATION_BITS = 10  # relaxation="auto": perspective relaxation from this many binaries on
 _INT_TOL = 1e-6  # a relaxation value within this of 0/1 counts as integral
+_POLISH_TOL = 1e-12  # bits further than this from 0/1 get a polishing QP (rounding alone: ~1e-7 errors)
+DAQP_CLOCK_NODES = 32  # DAQP's B&B checks its time limit every this many nodes (measured)
 
 
 def limit_blas_threads(n=1):
@@ -485,6 +487,7 @@ class Reducer:
         self.delta_rel = delta_rel
         self._key = None
         self._presolve_cache = {}
+        self.costs = {}  # running cost estimates of the native B&B's fixed parts (s)
 
     # pivots ----------------------------------------------------------------
     def _choose_pivots(self, qp: QPData):
@@ -546,15 +549,13 @@ class Reducer:
         A = qp.Aeq.tocsr()
         t0 = np.zeros(n)
         if B.size:
-            # dense LU: the basis is at most a few hundred rows, and dense algebra on it is
-            # several times cheaper than scipy's sparse indexing and SuperLU calls
-            Ad = A[self.rows].toarray()
-            AB = Ad[:, B]
-            rhs = np.column_stack([qp.beq[self.rows], Ad[:, Nn]])
+            Ar = A[self.rows]
+            AB = Ar[:, B].tocsc()
+            rhs = np.column_stack([qp.beq[self.rows], Ar[:, Nn].toarray()])
             try:
-                sol = sla.lu_solve(sla.lu_factor(AB, check_finite=False), rhs, check_finite=False)
+                sol = spla.splu(AB).solve(rhs)
                 ok = bool(np.all(np.isfinite(sol)) and np.abs(sol).max() < 1e10)
-            except (ValueError, sla.LinAlgError):
+            except RuntimeError:
                 ok = False
             if not ok:
                 if _retry:
@@ -564,32 +565,28 @@ class Reducer:
             t0[B] = sol[:, 0]
             TB = sol[:, 1:]
             TB[np.abs(TB) < 1e-14 * max(1.0, np.abs(TB).max())] = 0.0
-            Td = np.zeros((n, ny))
-            Td[Nn, np.arange(ny)] = 1.0
-            Td[B] = -TB
-            T = sp.csr_matrix(Td)
+            stack = sp.vstack([sp.identity(ny, format="csr"), sp.csr_matrix(-TB)], format="csr")
+            T = stack[self._inv_order(n)]
         else:
             T = sp.identity(n, format="csr")
         tm.append(time.perf_counter())
-        # objective over y (dense: T has a few hundred rows; sparse products cost more here)
-        Td = T.toarray() if sp.issparse(T) else T
+        # objective over y
         P = qp.P.tocsr()
-        PT = np.asarray(P @ Td)
-        H = Td.T @ PT
+        H = (T.T @ (P @ T)).toarray()
         H = 0.5 * (H + H.T)
         Pt0 = P @ t0
-        f = Td.T @ (Pt0 + qp.q)
+        f = np.asarray(T.T @ (Pt0 + qp.q)).ravel()
         c = float(0.5 * t0 @ Pt0 + qp.q @ t0 + qp.offset)
         tm.append(time.perf_counter())
         # constraints over y: G x <= h, dependent equalities, bounds of the basic variables
         blocks, rows_u, rows_l = [], [], []
         if qp.h.size:
-            blocks.append(np.asarray(qp.G @ Td))
+            blocks.append(qp.G @ T)
             rows_u.append(qp.h - qp.G @ t0)
             rows_l.append(np.full(qp.h.size, -INF))
         if self.other_rows.size:
             Ao = A[self.other_rows]
-            blocks.append(np.asarray(Ao @ Td))
+            blocks.append(Ao @ T)
             r = qp.beq[self.other_rows] - Ao @ t0
             rows_u.append(r)
             rows_l.append(r.copy())
@@ -597,21 +594,24 @@ class Reducer:
             lbB, ubB = qp.lb[B], qp.ub[B]
             fin = np.flatnonzero(np.isfinite(lbB) | np.isfinite(ubB))
             if fin.size:
-                blocks.append(Td[B[fin]])
+                blocks.append(T[B[fin]])
                 bf = B[fin]
                 rows_u.append(np.where(np.isfinite(ubB[fin]), qp.ub[bf] - t0[bf], INF))
                 rows_l.append(np.where(np.isfinite(lbB[fin]), qp.lb[bf] - t0[bf], -INF))
         if blocks:
-            GD = np.vstack(blocks)
+            GA = sp.vstack(blocks, format="csr")
             gu = np.minimum(np.concatenate(rows_u), INF)
             gl = np.maximum(np.concatenate(rows_l), -INF)
-            # drop numerical noise (cancellations) relative to each row
-            rmax = np.abs(GD).max(axis=1, initial=0.0)
-            GD[np.abs(GD) <= 1e-13 * rmax[:, None]] = 0.0
-            GA = sp.csr_matrix(GD)
         else:
             GA = sp.csr_matrix((0, ny))
             gu = gl = np.zeros(0)
+        # drop numerical noise (cancellations) relative to each row
+        if GA.nnz:
+            rmax = np.maximum.reduceat(np.abs(GA.data), GA.indptr[:-1]) if GA.nnz else None
+            rmax = np.where(np.diff(GA.indptr) > 0, rmax, 0.0)
+            rowof = np.repeat(np.arange(GA.shape[0]), np.diff(GA.indptr))
+            GA.data[np.abs(GA.data) <= 1e-13 * rmax[rowof]] = 0.0
+            GA.eliminate_zeros()
         tm.append(time.perf_counter())
         lbY = np.where(np.isfinite(qp.lb[Nn]), qp.lb[Nn], -INF)
         ubY = np.where(np.isfinite(qp.ub[Nn]), qp.ub[Nn], INF)
@@ -884,7 +884,7 @@ def solve_miqp(qp: QPData, binary_start=None, time_limit=None, rel_gap=1e-6, abs
                               time.perf_counter() - t_start, t_setup, src, method)
         z = z.copy()
         bits = np.round(z[red.bin_pos])
-        if np.any(np.abs(z[red.bin_pos] - bits) > 1e-12):
+        if np.any(np.abs(z[red.bin_pos] - bits) > _POLISH_TOL):
             # polish: the continuous part for exactly integral bits (consistent plan)
             zp = _fixed_solve(red, bits, z)
             if zp is not None:
@@ -900,7 +900,8 @@ def solve_miqp(qp: QPData, binary_start=None, time_limit=None, rel_gap=1e-6, abs
     if red.infeasible:
         return finish("infeasible", None, np.inf, 0, 0, "")
     if method == "native":
-        return _solve_native(red, binary_start, time_limit, rel_gap, settings, finish, deadline)
+        return _solve_native(red, binary_start, time_limit, rel_gap, settings, finish, deadline,
+                             costs=reducer.costs)
 
     QE = _QP(red, settings)
     QR = _QP(red.rel, settings) if (red.rel is not None and relaxation) else QE
@@ -983,25 +984,35 @@ def solve_miqp(qp: QPData, binary_start=None, time_limit=None, rel_gap=1e-6, abs
     return finish("optimal", z_inc, ub, *stats, src)
 
 
-def _solve_native(red, binary_start, time_limit, rel_gap, settings, finish, deadline=None):
+def _solve_native(red, binary_start, time_limit, rel_gap, settings, finish, deadline=None, costs=None):
     """DAQP's own depth-first B&B (binary sense flags on the bits' simple bounds).
 
     The exact value of ``binary_start`` (if given) is the first incumbent; DAQP then only
     searches for plans better than it (``fval_bound``): "nothing better" (flag -1) proves the
     warm start optimal. On a time limit the better of DAQP's incumbent (flag 5) and the warm
     start is returned with a proven gap against the root relaxation's bound.
+
+    ``costs`` (kept per problem by the ``Reducer``): recent cost of a cold QP solve and of
+    DAQP's setup, in s. DAQP's time limit excludes its setup, and the root bound after a
+    time-out is one more cold solve: both are reserved so that the whole call ends by
+    ``deadline``.
     """
     daqp = _daqp()
+    costs = {} if costs is None else costs
     nb = red.bin_pos.size
     sense = np.zeros(red.bu.size, dtype=np.int32)
     sense[red.bin_pos] = 16
-    st = dict(eps_prox=0.0, rel_subopt=rel_gap)
+    # DAQP measures its relative gap on its own objective (ours minus a constant): a tenth of
+    # rel_gap keeps the result within rel_gap of the optimum in our units
+    st = dict(eps_prox=0.0, rel_subopt=0.1 * rel_gap)
     st.update(settings or {})
     ub, src, z_ws, solves = np.inf, "", None, 0
     if binary_start is not None:
         bits = np.clip(np.round(np.asarray(binary_start, float).ravel()), 0, 1)
         if bits.size == nb:
+            t_cold = time.perf_counter()
             z_ws = _fixed_solve(red, bits)
+            _remember(costs, "cold_qp", time.perf_counter() - t_cold)
             solves += 1
             if z_ws is not None:
                 ub, src = red.value(z_ws), "warm_start"
@@ -1009,9 +1020,18 @@ def _solve_native(red, binary_start, time_limit, rel_gap, settings, finish, dead
         st["fval_bound"] = ub - red.c + 1e-9 * max(1.0, abs(ub))
     if time_limit:
         left = (deadline - time.perf_counter()) if deadline is not None else time_limit
-        st["time_limit"] = max(left, 1e-4)
+        if "daqp_setup" in costs:
+            # DAQP looks at the clock every 32 nodes: up to 32 nodes past its limit
+            reserve = (costs["daqp_setup"] + 2.3 * costs.get("cold_qp", 0.0)  # root bound + polish
+                       + DAQP_CLOCK_NODES * costs.get("node", 0.0) + 1e-3)
+        else:  # first solve of this problem: no estimate yet
+            reserve = 0.25 * time_limit
+        st["time_limit"] = max(left - reserve, 1e-4)
     z, fv, flag, info = daqp.solve(red.H, red.f, red.A, red.bu, red.bl, sense, **st)
+    _remember(costs, "daqp_setup", float(info.get("setup_time", 0.0)))
     nodes = int(info.get("nodes", 0))
+    if nodes > 0:
+        _remember(costs, "node", float(info.get("solve_time", 0.0)) / nodes)
     solves += nodes
     if flag == 1:
         z = np.array(z)
@@ -1027,7 +1047,9 @@ def _solve_native(red, binary_start, time_limit, rel_gap, settings, finish, dead
             v = red.value(z_bb)
             if v < best_val:
                 best, best_src, best_val = z_bb, "bnb", v
+        t_cold = time.perf_counter()
         bound = _root_bound(red)
+        _remember(costs, "cold_qp", time.perf_counter() - t_cold)
         solves += 1
         if best is None:
             return finish("infeasible_inaccurate", None, bound, nodes, solves, "")
@@ -1035,6 +1057,12 @@ def _solve_native(red, binary_start, time_limit, rel_gap, settings, finish, dead
     if z_ws is not None:
         return finish("user_limit", z_ws, -np.inf, nodes, solves, src)
     return finish("solver_error", None, -np.inf, nodes, solves, "")
+
+
+def _remember(costs, key, seconds):
+    """Running estimate of a cost: jumps up at once, decays slowly (a reserve, not a mean)."""
+    old = costs.get(key, 0.0)
+    costs[key] = seconds if seconds > old else 0.9 * old + 0.1 * seconds
 
 
 def _root_bound(red):

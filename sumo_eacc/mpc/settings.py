@@ -67,7 +67,7 @@ class MPCSettings:
     set_speed_mps: float | None = None  # driver's set speed; None = the speed limit
     green_wave_min_speed_mps: float = 4.0
     solver: str = "default"             # "default" = fastest exact path installed
-    solver_time_limit_ms: float | None = None
+    solver_time_limit_ms: float | None = None  # None: DAQP_BNB gets the real-time budget 0.85·ΔT, others no limit
     aero: str = "fitted"                # "fitted" or "paper" linearization
     stop_lookahead_m: float = 300.0     # plan stops (lights, bus stops) within this distance
     max_speed_mps: float = 20.0         # bus top speed cap on top of the speed limits

@@ -132,3 +132,60 @@ def test_fast_path_on_a_recorded_closed_loop_instance(hmpc):
         r = solvers.solve(qp, name)
         assert r.usable, (name, r)
         assert r.objective == pytest.approx(ref.objective, rel=1e-6, abs=1e-4), name
+
+
+def test_speed_envelope_contains_every_feasible_speed_trajectory(hmpc):
+    """speed_envelope bounds are implied by the constraints: random admissible plans (forces in
+    their limits, the acceleration limit, v within [v_min, v_max]) never leave them, and the
+    extreme plans (full brake, full traction under the accel limit) touch them."""
+    from sumo_eacc.mpc.builder import speed_envelope
+
+    const = hmpc.const
+    rng = np.random.default_rng(7)
+    dt = const.dt_s
+    a = 1.0 - dt * const.aero_slope_kN_per_mps / const.m_eq_t
+    b = dt / const.m_eq_t
+    for kind in KINDS:
+        inst, *_ = hmpc.build_instance(observation(kind, seed=11))
+        lo, hi = speed_envelope(const, inst)
+        c = -dt / const.m_eq_t * (inst.resist_kN + const.aero_offset_kN)
+        assert lo[0] == hi[0] == inst.v0_mps and np.all(lo <= hi)
+        kept = 0
+        for trial in range(300):
+            v = [inst.v0_mps]
+            ok = True
+            for k in range(8):
+                F = rng.uniform(0, inst.ft_max_kN[k]) * (rng.random() < 0.7)
+                B = rng.uniform(0, const.brake_max_kN) * (rng.random() < 0.4)
+                if trial == 0:
+                    F, B = 0.0, const.brake_max_kN  # full brake
+                nxt = a * v[-1] + b * (F - B) + c[k]
+                if trial == 1:  # fastest admissible: full traction, capped by the accel limit
+                    nxt = min(a * v[-1] + b * inst.ft_max_kN[k] + c[k], v[-1] + const.accel_max_mps2 * dt,
+                              inst.v_max_mps[k])
+                if not (inst.v_min_mps[k] <= nxt <= inst.v_max_mps[k]) or nxt - v[-1] > const.accel_max_mps2 * dt:
+                    ok = False
+                    break
+                v.append(nxt)
+            if not ok:
+                continue
+            kept += 1
+            v = np.asarray(v)
+            assert np.all(v >= lo - 1e-9) and np.all(v <= hi + 1e-9), (kind, trial)
+            if trial == 1:
+                assert np.allclose(v, hi, atol=1e-5), kind
+        assert kept > 20, kind
+
+
+def test_parameter_writes_keep_cvxpys_checks(hmpc):
+    from sumo_eacc.mpc.builder import _put
+
+    p = hmpc.problem.p
+    with pytest.raises(ValueError, match="nonnegative"):
+        _put(p["ft_max"], -np.ones(8))
+    with pytest.raises(ValueError, match="non-finite"):
+        _put(p["v_max"], np.full(8, np.nan))
+    with pytest.raises(ValueError, match="shape"):
+        _put(p["v_max"], np.ones(5))
+    _put(p["v_max"], np.full(8, 12.5))
+    assert p["v_max"].value.shape == (8,) and np.all(p["v_max"].value == 12.5)

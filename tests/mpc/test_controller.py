@@ -86,3 +86,36 @@ def test_acceleration_is_limited_to_the_bus_accel():
     c = make_controller("hmpc", horizon=8)
     A = run_closed_loop(c, 10.0, bus_v0=0.0, speed_limit_mps=13.9).arrays()
     assert A["a"].max() <= c.settings.max_accel_mps2 + 1e-6
+
+
+def test_fast_path_gets_the_real_time_budget_by_default():
+    from sumo_eacc.mpc.controller import REALTIME_BUDGET_FRACTION, MPCController
+    from sumo_eacc.mpc.settings import MPCSettings
+
+    fast = MPCController(MPCSettings(formulation="hmpc", horizon=8, solver="DAQP_BNB"))
+    assert fast.time_limit_ms() == pytest.approx(REALTIME_BUDGET_FRACTION * 200.0)
+    assert fast.time_limit_ms() < 200.0
+    set_ = MPCController(MPCSettings(formulation="hmpc", horizon=8, solver="DAQP_BNB", solver_time_limit_ms=50))
+    assert set_.time_limit_ms() == 50
+    ref = MPCController(MPCSettings(formulation="hmpc", horizon=8, solver="SCIP"))
+    assert ref.time_limit_ms() is None
+
+
+def test_time_limited_step_returns_a_usable_plan_with_its_gap():
+    """N = 25 with a 30 ms budget: the search stops, the plan is usable, and the proven gap
+    (against the root relaxation) is reported; a second step keeps working."""
+    from sumo_eacc.mpc import solvers
+    from sumo_eacc.mpc.controller import MPCController
+    from sumo_eacc.mpc.settings import MPCSettings
+
+    from instances import observation
+
+    c = MPCController(MPCSettings(formulation="hmpc", horizon=25, solver="DAQP_BNB", solver_time_limit_ms=30))
+    for _ in range(2):
+        cmd = c.step(observation("follow", seed=0))
+        r = c.last_result
+        assert r.usable and r.group in (solvers.OPTIMAL, solvers.LIMIT), r
+        assert cmd.fallback_level == 0
+        if r.group == solvers.LIMIT:
+            gap = c.problem.problem.solver_stats.extra_stats["gap"]
+            assert np.isfinite(gap) and gap >= 0

@@ -156,7 +156,7 @@ def test_time_limit_returns_a_feasible_incumbent_with_a_gap():
     assert c.problem.problem.value >= full - 1e-6 * abs(full)
     if c.problem.problem.status == cp.USER_LIMIT:
         assert st["nodes"] < nodes_full
-        assert np.isfinite(st["gap"]) or st["bound"] == -np.inf
+        assert np.isfinite(st["gap"]) and st["gap"] >= 0.0  # proven against the root relaxation
         assert c.problem.problem.value - st["bound"] >= -1e-6
     # honoured approximately: the limit bounds the search, plus setup and CVXPY overhead
     assert elapsed < limit + 0.3  # generous: the 2 cores are shared with other jobs
@@ -206,3 +206,41 @@ def test_regularization_is_exact_at_binary_points():
         assert res.status == "optimal"
         assert res.obj == pytest.approx(0.3, abs=1e-9)
         assert res.x[1] == 1.0 and res.x[0] == pytest.approx(0.7, abs=1e-7)
+
+
+def test_compiled_parameter_map_equals_cvxpys(hmpc8):
+    """The compiled path's own tensor products give exactly CVXPY's standard-form data."""
+    import scipy.sparse as sp
+
+    comp = hmpc8.problem.compiled()
+    assert comp is not None and comp._slices is not None
+    for kind in KINDS:
+        inst, *_ = hmpc8.build_instance(observation(kind, seed=4))
+        hmpc8.problem.set(inst)
+        qp, offset = comp.qp_data()
+        P, q, d, AF, bg = comp.param_prog.apply_parameters(quad_obj=True)
+        AF = sp.csr_matrix(AF)
+        ne = comp.n_eq
+        assert abs(qp.P - sp.csc_matrix(P)).max() < 1e-12
+        assert np.allclose(qp.q, q, atol=1e-12) and abs(offset - d) < 1e-12
+        assert abs(qp.Aeq - AF[:ne]).max() < 1e-12 and np.allclose(qp.beq, -bg[:ne], atol=1e-12)
+        assert abs(qp.G + AF[ne:]).max() < 1e-12 and np.allclose(qp.h, bg[ne:], atol=1e-12)
+        lb = comp.param_prog.lower_bounds
+        if lb is not None:
+            fin = np.isfinite(lb)
+            assert np.allclose(qp.lb[fin], lb[fin]) and np.all(~np.isfinite(qp.lb[~fin]))
+
+
+def test_compiled_path_checks_its_answer_against_the_standard_form(hmpc8):
+    """solvers.solve on DAQP_BNB takes the compiled path; its violation is that of the returned x
+    in CVXPY's data, and agrees with the CVXPY-level check of the unpacked variables."""
+    inst, *_ = hmpc8.build_instance(observation("red", seed=2))
+    hmpc8.problem.set(inst)
+    r = solvers.solve(hmpc8.problem, "DAQP_BNB")
+    assert r.usable and r.group == solvers.OPTIMAL
+    comp = hmpc8.problem.compiled()
+    assert r.violation == comp.violation < 1e-6
+    assert hmpc8.problem.max_violation() < 1e-5
+    assert hmpc8.problem.problem.value == pytest.approx(r.objective)
+    ref = scip_value(hmpc8.problem.problem)
+    assert rel(r.objective, ref) < 1e-5

@@ -1,0 +1,33 @@
+"""`sumo-eacc bench` replay (SUMO-free): every solver sees the same instances; the fast path's
+rows carry the exactness against the reference."""
+
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "mpc"))
+from instances import observation  # noqa: E402
+
+from sumo_eacc.commands.bench import replay  # noqa: E402
+from sumo_eacc.mpc import solvers  # noqa: E402
+from sumo_eacc.mpc.controller import AUTO  # noqa: E402
+
+FIELDS = {"formulation", "horizon", "solver", "default_solver", "median_ms", "p95_ms", "p99_ms", "max_ms",
+          "steps", "optimal_fraction"}
+
+
+@pytest.mark.skipif("SCIP" not in solvers.installed("miqcqp"), reason="SCIP reference not installed")
+def test_replay_is_exact_against_the_reference():
+    obs = [observation(kind, seed=s) for s, kind in enumerate(("follow", "red", "bus-stop", "free"))]
+    rows, gaps = replay(obs, "hmpc", 8, ["DAQP_BNB", "SCIP"], "SCIP", AUTO)
+    by = {r["solver"]: r for r in rows}
+    assert set(by) == {"DAQP_BNB", "SCIP"}
+    for r in rows:
+        assert FIELDS <= set(r) and r["steps"] == 4 and r["median_ms"] > 0
+    fast = by["DAQP_BNB"]
+    assert fast["default_solver"] and not by["SCIP"]["default_solver"]
+    assert fast["time_limit_ms"] is not None and fast["time_limit_ms"] < 200
+    assert fast["exact_instances"] + fast["limited_steps"] == 4
+    assert len(gaps) == fast["exact_instances"] >= 3
+    assert max(gaps) <= 1e-5
