@@ -246,7 +246,7 @@ def parse_cycle_csv(text: str, grade_column: str | None = None, source: str = "c
     idx = {}
     for name in need:
         if name not in header:
-            raise InputError(f"{source}: no column {name!r} (columns: {', '.join(header)[:200]})")
+            raise InputError(f"{source}: no column {name!r} (columns: {', '.join(repr(str(h)) for h in header)[:200]})")
         idx[name] = header.index(name)
     data = {name: [] for name in need}
     for lineno, row in enumerate(rows[1:], start=2):

@@ -175,9 +175,9 @@ class CompiledProblem:
 
         ``binary_start``: array over the problem's boolean entries (problem.variables() order),
         or {boolean variable: values}. Other options as for :class:`DAQP_BNB`.
-        Sets ``status``, ``value``, ``stats``, ``violation`` (largest violation of the
-        standard-form constraints, bounds and integrality at the returned point: a check of
-        the B&B's answer against CVXPY's own data) and the problem's variables and status.
+        Sets ``status``, ``value``, ``stats``, ``violation`` (:meth:`check_values` after
+        unpacking: the B&B's answer checked against CVXPY's own data) and the problem's
+        variables and status.
         """
         t0 = time.perf_counter()
         o = dict(self.defaults)
@@ -190,14 +190,34 @@ class CompiledProblem:
                          reducer=self.reducer, branching=o.get("branching", "first"),
                          settings=o.get("daqp"), relaxation=o.get("relaxation", "auto"))
         t2 = time.perf_counter()
-        self.violation = qp.violation(res.x) if res.x is not None else float("inf")
-        self._unpack(res, offset)
+        self._qp = qp
         self.result = res
+        self._unpack(res, offset)
+        self.violation = self.check_values()
         self.status = self.problem.status
         self.value = self.problem.value
         self.stats = res.stats()
         self.stats.update(apply_time=t1 - t0, bnb_time=t2 - t1, total_time=time.perf_counter() - t0)
         return self.value
+
+    def check_values(self) -> float:
+        """Largest violation of the standard-form constraints, bounds and integrality by the
+        problem's *current variable values* (what a plan is built from), inf if any is
+        missing or not finite. Checks the values, not the solver's claim."""
+        qp = getattr(self, "_qp", None)
+        res = self.result
+        if qp is None or self._slices is None or res is None or res.x is None:
+            return float("inf")
+        x = np.array(res.x, float)  # CVXPY's auxiliaries (not problem variables) as solved
+        for var, off, size, _ in self._slices:
+            val = var.value
+            if val is None:
+                return float("inf")
+            x[off:off + size] = np.asarray(val, float).ravel(order="F")
+        if not np.all(np.isfinite(x)):
+            return float("inf")
+        viol = qp.violation(x)
+        return viol if np.isfinite(viol) else float("inf")
 
     def _unpack(self, res, offset):
         """Variable values, status, value and solver stats, as ``problem.solve`` would set them.

@@ -181,7 +181,7 @@ def solve(mpc_problem, solver: str, time_limit_ms: float | None = None, **extra)
     if group in (OPTIMAL, LIMIT, INACCURATE):
         # the compiled path checks the returned x against CVXPY's standard-form data (the
         # same constraints, bounds and integrality) in a few sparse products
-        violation = compiled.violation if compiled is not None else mpc_problem.max_violation()
+        violation = compiled.check_values() if compiled is not None else mpc_problem.max_violation()
         value = mpc_problem.problem.value
         objective = float(value) if value is not None else float("nan")
     usable = group in (OPTIMAL, LIMIT, INACCURATE) and violation <= FEASIBILITY_TOL and objective == objective

@@ -17,8 +17,8 @@ a few trace facts. Faults (all in the paper corridor unless ``scenario`` says ot
   switches (``setProgramLogic``) to an actuated copy of its program (type 3, green minDur 5 s):
   with ``tls_early`` an actuated green ends early.
 
-``"controller": "hmpc"`` drives the bus with the real MPC (``"flaky": K``: every K-th CVXPY solve
-raises inside the solver call), otherwise the P-follower of tests/cosim/test_driver.py.
+``"controller": "hmpc"`` drives the bus with the real MPC (``"flaky": K``: every K-th solve, through
+``Problem.solve`` or the compiled fast path, raises inside the solver call), otherwise the P-follower of tests/cosim/test_driver.py.
 """
 
 from __future__ import annotations
@@ -111,17 +111,22 @@ def main(spec: dict) -> dict:
 
         settings = MPCSettings(formulation="hmpc", horizon=8, **spec.get("settings", {}))
         factory = lambda vid: MPCController(settings)  # noqa: E731
-        if spec.get("flaky"):  # every k-th CVXPY solve raises inside the solver call
+        if spec.get("flaky"):  # every k-th solve raises inside the solver call (both CVXPY paths)
             import cvxpy as cp
 
-            real, calls, k = cp.Problem.solve, [0], int(spec["flaky"])
+            from sumo_eacc.mpc.compiled import CompiledProblem
 
-            def flaky(prob, *a, **kw):
-                calls[0] += 1
-                if calls[0] % k == 0:
-                    raise ZeroDivisionError("injected solver crash")
-                return real(prob, *a, **kw)
-            cp.Problem.solve = flaky
+            calls, k = [0], int(spec["flaky"])
+
+            def make_flaky(real):
+                def flaky(prob, *a, **kw):
+                    calls[0] += 1
+                    if calls[0] % k == 0:
+                        raise ZeroDivisionError("injected solver crash")
+                    return real(prob, *a, **kw)
+                return flaky
+            cp.Problem.solve = make_flaky(cp.Problem.solve)
+            CompiledProblem.solve = make_flaky(CompiledProblem.solve)
     faults = Faults(spec.get("faults", []))
     opts = RunOptions(until_s=spec.get("until", 60), step_hooks=(faults,),
                       sumo_args=tuple(spec.get("sumo_args", ())), prediction="pmpc",

@@ -34,32 +34,40 @@ def _obs(t=0.0, v=10.0, leader=None, limit=16.0):
 
 
 class Faults:
-    """Wraps ``cvxpy.Problem.solve``: make the main and/or the fallback problem fail on demand."""
+    """Wraps ``cvxpy.Problem.solve`` and the compiled fast path (``CompiledProblem.solve``, which
+    does not go through it): make the main and/or the fallback problem fail on demand."""
 
     def __init__(self, ctrl, monkeypatch):
         self.ctrl = ctrl
         self.main = lambda k: None        # call index -> None (solve normally) or an exception / "garbage"
         self.fallback = lambda k: None
         self.calls = {"main": 0, "fallback": 0}
-        real = cp.Problem.solve
+        from sumo_eacc.mpc.compiled import CompiledProblem
 
-        def solve(prob, *a, **kw):
-            which = "main" if prob is ctrl.problem.problem else "fallback" if prob is ctrl.fallback_problem.problem else None
-            if which is None:
-                return real(prob, *a, **kw)
-            k = self.calls[which]
-            self.calls[which] += 1
-            fault = (self.main if which == "main" else self.fallback)(k)
-            if isinstance(fault, BaseException):
-                raise fault
-            out = real(prob, *a, **kw)
-            if fault in ("garbage", "nan"):      # the status says optimal, the values are wrong
-                for var in prob.variables():
-                    if var.name() in ("v", "F") and var.value is not None:
-                        # save_value: how CVXPY stores a solver's answer (no validation, like a real solver)
-                        var.save_value(np.full(var.shape, np.nan if fault == "nan" else 1e3))
-            return out
-        monkeypatch.setattr(cp.Problem, "solve", solve)
+        def wrap(real, problem_of):
+            def solve(obj, *a, **kw):
+                return self._solve(real, obj, problem_of(obj), *a, **kw)
+            return solve
+        monkeypatch.setattr(CompiledProblem, "solve", wrap(CompiledProblem.solve, lambda comp: comp.problem))
+        monkeypatch.setattr(cp.Problem, "solve", wrap(cp.Problem.solve, lambda prob: prob))
+
+    def _solve(self, real, obj, prob, *a, **kw):
+        ctrl = self.ctrl
+        which = "main" if prob is ctrl.problem.problem else "fallback" if prob is ctrl.fallback_problem.problem else None
+        if which is None:
+            return real(obj, *a, **kw)
+        k = self.calls[which]
+        self.calls[which] += 1
+        fault = (self.main if which == "main" else self.fallback)(k)
+        if isinstance(fault, BaseException):
+            raise fault
+        out = real(obj, *a, **kw)
+        if fault in ("garbage", "nan"):      # the status says optimal, the values are wrong
+            for var in prob.variables():
+                if var.name() in ("v", "F") and var.value is not None:
+                    # save_value: how CVXPY stores a solver's answer (no validation, like a real solver)
+                    var.save_value(np.full(var.shape, np.nan if fault == "nan" else 1e3))
+        return out
 
 
 def _safe(tr, settings, tol=GAP_TOL_M):
