@@ -1079,7 +1079,7 @@ class DAQP_BNB(QpSolver):
 
     Solver options (``prob.solve(solver=DAQP_BNB(), **opts)``):
       time_limit (s), rel_gap (1e-6), abs_gap (1e-9), binary_start (bits in the problem's
-      boolean-entry order, e.g. the shifted previous plan), bnb ("python" | "native"),
+      boolean-entry order, e.g. the shifted previous plan), bnb ("native" = default | "python"),
       branching ("first" | "most"), node_limit, daqp (dict of DAQP settings).
     With ``warm_start=True`` and no ``binary_start``, the boolean variables' current values
     are used as the starting incumbent.

@@ -50,18 +50,17 @@ from .compare import RunOutcome, RunSpec, _atomic_write, execute_runs, savings_p
 
 QUICK_UNTIL_S = 150.0
 QUICK_N25_UNTIL_S = 8.0
-QUICK_N25_TIME_LIMIT_MS = 2000.0   # quick only: single N=25 B&B steps took up to 38 s (bounds the smoke run)
 FULL_N25_UNTIL_S = 12.0      # N = 25: 1-12 s per step here (exact B&B): the first 45 steps only
 #: execution order (longest first, so the pool stays busy); the report keeps the table order
 EXEC_ORDER = ("t2_hmpc_n15", "t2_hmpc_n8", "t1_pmpc_n8", "t1_ftmpc_n8", "t2_baseline_n15", "t2_baseline_n8",
               "t3_hmpc_n25")
 EXEC_ORDER_QUICK = ("t2_hmpc_n15", "t3_hmpc_n25", "t2_hmpc_n8", "t1_pmpc_n8", "t1_ftmpc_n8", "t2_baseline_n15",
                     "t2_baseline_n8")
-#: Solver time limit per step of the N = 15 HMPC-EACC corridor run (the 200 ms sample time minus
-#: the problem update). Without it the exact B&B took ≈2.5 s per step on average once the bus
-#: drove (2 shared cores): a 6200-step run would take hours. N = 8 runs have no limit; the N = 25
-#: run (Table III) has none either, it is short.
-N15_TIME_LIMIT_MS = 150.0
+#: Solver time limit per step of the HMPC-EACC runs: None = the controller's real-time budget
+#: (the exact fast path searches at most 0.85 x 200 ms and then returns its best plan with its
+#: proven gap; Table III counts those steps as limit hits). N = 8 and 15 rarely reach it on the
+#: corridor; N = 25 often does.
+HMPC_TIME_LIMIT_MS = None
 #: Table III also compares N = 8/15/25 over the same first seconds of the corridor run
 WINDOW_S = 12.0
 
@@ -120,10 +119,10 @@ def plan_runs(quick: bool = False, solver: str | None = None, until_cap: float |
         specs += [RunSpec(f"t2_baseline_n{n}", cor, "baseline", n, "pmpc", None, cap(t2_until), purpose=f"Table II: baseline MPC N={n} on the corridor"),
                   RunSpec(f"t2_hmpc_n{n}", cor, "hmpc", n, "pmpc", solver, cap(t2_until),
                           purpose=f"Table II: HMPC-EACC N={n} on the corridor",
-                          solver_time_limit_ms=N15_TIME_LIMIT_MS if n == 15 else None)]
+                          solver_time_limit_ms=HMPC_TIME_LIMIT_MS)]
     specs.append(RunSpec("t3_hmpc_n25", cor, "hmpc", 25, "pmpc", solver, cap(t3_until),
                          purpose="Table III: HMPC-EACC N=25 computation time",
-                         solver_time_limit_ms=QUICK_N25_TIME_LIMIT_MS if quick else None))
+                         solver_time_limit_ms=HMPC_TIME_LIMIT_MS))
     return specs
 
 
