@@ -38,6 +38,9 @@ def add_arguments(parser):
     parser.add_argument("--time-limit-ms", default=None,
                         help="per-step time limit of the fast path (default: its real-time budget, 0.85 x 200 ms; "
                              "'none' = unlimited); reference solvers are never limited")
+    parser.add_argument("--reference-time-limit-ms", default="60000",
+                        help="cap on each reference / other-solver solve in ms, or 'none' (an instance without a usable "
+                             "reference is left out of the exactness check and counted)")
     parser.add_argument("--json", action="store_true", help="print the JSON result")
     parser.add_argument("--out", default=None, help="write the JSON here (atomically)")
 
@@ -114,13 +117,14 @@ def _machine() -> dict:
 
 
 def replay(observations, formulation: str, horizon: int, solvers_: list[str], reference: str | None,
-           time_limit_ms) -> tuple[list[dict], list[float]]:
+           time_limit_ms, other_limit_ms: float | None = None) -> tuple[list[dict], list[float]]:
     """Time every solver on the same instances; exactness of the fast path against ``reference``.
 
     ``time_limit_ms``: the fast path's limit (``controller.AUTO`` = its real-time budget,
     None = unlimited). Returns the rows and the relative objective gaps of the steps the fast
     path proved optimal (the exact rows); steps stopped by the limit are reported in the row
-    (count, largest proven gap, largest gap to the reference).
+    (count, largest proven gap, largest gap to the reference). ``other_limit_ms`` caps every
+    other solve; an instance without a usable reference is counted, not compared.
     """
     from ..mpc import solvers as S
     from ..mpc.controller import AUTO, MPCController
@@ -139,6 +143,7 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
     times = {driver.solver: []} | {n: [] for n in others}
     optimal = {n: 0 for n in times}
     gaps, limited_gaps, proven = [], [], []
+    no_reference = 0
     for obs in observations:
         inst, *_ = driver.build_instance(obs)
         base = inst.copy()
@@ -160,11 +165,15 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
             if ctrl.problem.shape.power_form == "qp":
                 ctrl.prev_plan, ctrl.plan_age = driver.prev_plan, 0
             t0 = time.perf_counter()
-            _, r = ctrl.solve_instance(other, None)
+            _, r = ctrl.solve_instance(other, other_limit_ms)
             times[name].append((time.perf_counter() - t0) * 1000.0)
             optimal[name] += r.group == S.OPTIMAL
+            # SCIP's "gaplimit" (proven within its 1e-6 gap) comes through CVXPY as
+            # optimal_inaccurate, like its time limit: both count, as usable checked plans
             if name == reference and r.usable:
                 ref_obj = r.objective
+        if reference in others and ref_obj is None:
+            no_reference += 1
         if ref_obj is not None and res.usable:
             gap = abs(res.objective - ref_obj) / max(abs(ref_obj), 1e-9)
             (gaps if res.group == S.OPTIMAL else limited_gaps).append(gap)
@@ -181,6 +190,7 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
         if fast and reference:
             row.update(max_rel_obj_gap_vs_reference=float(max(gaps)) if gaps else None,
                        exact_instances=len(gaps), limited_steps=len(proven),
+                       steps_without_reference=no_reference,
                        max_proven_gap_limited=float(max(proven)) if proven else None,
                        max_rel_obj_gap_limited=float(max(limited_gaps)) if limited_gaps else None)
         rows.append(row)
@@ -215,25 +225,41 @@ def main(args) -> int:
     reference = args.reference or ("GUROBI" if "GUROBI" in S.installed("miqcqp") else "SCIP")
     cache = Path(tempfile.gettempdir()) / f"sumo_eacc_bench_obs_{int(start)}_{steps}.pkl"
     observations = record_observations(start, steps, cache)
+    try:
+        ref_tl = None if str(args.reference_time_limit_ms).lower() == "none" else float(args.reference_time_limit_ms)
+    except ValueError:
+        raise InputError("--reference-time-limit-ms must be a number of ms or 'none'") from None
+    from .. import provenance
+
+    config = {"steps": steps, "start_s": start, "horizons": horizons, "formulations": formulations,
+              "solvers": args.solvers, "reference": reference, "time_limit_ms": tl if tl != AUTO else "auto",
+              "reference_time_limit_ms": ref_tl}
     results, all_gaps = [], []
+
+    def document(done: bool) -> dict:
+        return {"results": results,
+                "exactness": {"max_rel_obj_gap": float(max(all_gaps)) if all_gaps else None,
+                              "instances": len(all_gaps), "reference": reference},
+                "complete": done, "machine": _machine(), "steps": steps, "start_s": start, "config": config,
+                "versions": provenance.versions(),
+                "paper_ms": {"n8": 23, "n15": 71, "n25": 224, "machine": "MATLAB R2020a + Gurobi, i7-7500U"}}
+
     for f in formulations:
         kind = "miqcqp" if f == "hmpc" else "convex"
         names = args.solvers.split(",") if args.solvers else sorted(set(S.installed(kind) + (S.installed("miqp") if f == "hmpc" else [])))
         if reference not in names:
             names.append(reference)
         for n in horizons:
-            rows, gaps = replay(observations, f, n, names, reference, tl)
+            rows, gaps = replay(observations, f, n, names, reference, tl, ref_tl)
             results += rows
             all_gaps += gaps
             for r in rows:
                 print(f"{f:8s} N={n:2d} {r['solver']:9s} median {r['median_ms']:8.2f} ms  p95 {r['p95_ms']:8.2f}  "
                       f"p99 {r['p99_ms']:8.2f}  max {r['max_ms']:8.2f}  optimal {r['optimal_fraction']:.2f}",
                       flush=True)
-    doc = {"results": results,
-           "exactness": {"max_rel_obj_gap": float(max(all_gaps)) if all_gaps else None, "instances": len(all_gaps),
-                         "reference": reference},
-           "machine": _machine(), "steps": steps, "start_s": start,
-           "paper_ms": {"n8": 23, "n15": 71, "n25": 224, "machine": "MATLAB R2020a + Gurobi, i7-7500U"}}
+            if args.out:  # keep what is measured so far (a long reference solve can take minutes)
+                write_json(Path(args.out), document(False))
+    doc = document(True)
     if args.out:
         write_json(Path(args.out), doc)
     if args.json:

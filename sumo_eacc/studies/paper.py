@@ -126,6 +126,17 @@ def plan_runs(quick: bool = False, solver: str | None = None, until_cap: float |
     return specs
 
 
+def _limit_label(spec: dict, solver: str | None) -> str:
+    """The per-step time limit a run had: its setting, else the fast path's real-time budget."""
+    from ..mpc.controller import REALTIME_BUDGET_FRACTION
+
+    if spec.get("solver_time_limit_ms"):
+        return _f(spec["solver_time_limit_ms"], 0)
+    if solver == "DAQP_BNB":
+        return f"budget {REALTIME_BUDGET_FRACTION * 200.0:.0f}"
+    return "none"
+
+
 # ---------------------------------------------------------------------------------- machine
 def machine_info() -> dict:
     model, mhz = None, None
@@ -531,7 +542,7 @@ def report_markdown(res: dict) -> str:
         spec = (runs.get(r.get("run"), {}) or {}).get("spec") or {}
         L.append(f"| {n} | `{r.get('run')}` | {_f(r.get('median'), 1)} | {_f(r.get('mean'), 1)} | {_f(r.get('p95'), 1)} | "
                  f"{_f(r.get('max'), 1)} | {_f(r.get('steps'))} | {_f(r.get('over_200ms'))} | "
-                 f"{_f(spec.get('solver_time_limit_ms'), 0) if spec.get('solver_time_limit_ms') else 'none'} | "
+                 f"{_limit_label(spec, r.get('solver'))} | "
                  f"{_f(r.get('limit_hits'))} | {r.get('solver') or 'n/a'} | {P['table3'][f'n{n}_ms']} |")
     L.append("")
     win = t3.get("window") or {}
