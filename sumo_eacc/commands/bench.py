@@ -116,13 +116,54 @@ def _machine() -> dict:
     return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version(), "platform": platform.platform()}
 
 
+class ExactValue:
+    """Exact objective of a given engine sequence on a controller's own problem (the paper's
+    MIQCQP for SCIP): the same CVXPY problem with the bits fixed by equality, solved by the
+    same solver, which then has no integrality tolerance to exploit. SCIP accepts bits within
+    1e-6 of 0/1 and small constraint violations (2e-5 .. 4e-5 seen here), which made its
+    "optimum" up to 1.6e-6 below the exact one; the reference is its engine sequence's exact
+    value."""
+
+    def __init__(self, mpc_problem, solver: str):
+        import cvxpy as cp
+
+        self.mp = mpc_problem
+        self.solver = solver
+        self.bits = cp.Parameter(mpc_problem.shape.horizon)
+        prob = mpc_problem.problem
+        self.prob = cp.Problem(prob.objective, list(prob.constraints) + [mpc_problem.n == self.bits])
+
+    def __call__(self, bits) -> float | None:
+        """The value for the current parameter values of the controller's problem, or None."""
+        import warnings
+
+        from ..mpc import solvers as S
+
+        self.bits.value = np.clip(np.round(np.asarray(bits, float)), 0.0, 1.0)
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                self.prob.solve(solver=self.solver, **S.solver_options(self.solver, None))
+        except Exception:  # noqa: BLE001 - a failed scoring leaves the instance without reference
+            return None
+        if S.group_of(self.prob.status) not in (S.OPTIMAL, S.INACCURATE) or self.prob.value is None:
+            return None
+        return float(self.prob.value)
+
+
+def rel_gap(value: float, reference: float) -> float:
+    """(value − reference) / max(|reference|, 1): signed, in objective units below 1 (kJ)."""
+    return (value - reference) / max(abs(reference), 1.0)
+
+
 def replay(observations, formulation: str, horizon: int, solvers_: list[str], reference: str | None,
            time_limit_ms, other_limit_ms: float | None = None) -> tuple[list[dict], list[float]]:
     """Time every solver on the same instances; exactness of the fast path against ``reference``.
 
     ``time_limit_ms``: the fast path's limit (``controller.AUTO`` = its real-time budget,
-    None = unlimited). Returns the rows and the relative objective gaps of the steps the fast
-    path proved optimal (the exact rows); steps stopped by the limit are reported in the row
+    None = unlimited). Returns the rows and the signed relative objective gaps (``rel_gap``:
+    positive = the fast path is worse than the reference's engine sequence, scored exactly by
+    ``ExactValue``) of the steps the fast path proved optimal (the exact rows); steps stopped by the limit are reported in the row
     (count, largest proven gap, largest gap to the reference). ``other_limit_ms`` caps every
     other solve; an instance without a usable reference is counted, not compared.
     """
@@ -140,6 +181,9 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
             others[name] = MPCController(MPCSettings(formulation=formulation, horizon=horizon, solver=name))
         except InputError:
             continue
+    scorer = None
+    if reference in others and others[reference].problem.n is not None:
+        scorer = ExactValue(others[reference].problem, reference)
     times = {driver.solver: []} | {n: [] for n in others}
     optimal = {n: 0 for n in times}
     gaps, limited_gaps, proven = [], [], []
@@ -172,10 +216,12 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
             # optimal_inaccurate, like its time limit: both count, as usable checked plans
             if name == reference and r.usable:
                 ref_obj = r.objective
+                if scorer is not None and ctrl.problem.n.value is not None:
+                    ref_obj = scorer(ctrl.problem.n.value)
         if reference in others and ref_obj is None:
             no_reference += 1
         if ref_obj is not None and res.usable:
-            gap = abs(res.objective - ref_obj) / max(abs(ref_obj), 1e-9)
+            gap = rel_gap(res.objective, ref_obj)
             (gaps if res.group == S.OPTIMAL else limited_gaps).append(gap)
     rows = []
     for name, ts in times.items():
@@ -189,6 +235,7 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
                "time_limit_ms": limit if fast else None}
         if fast and reference:
             row.update(max_rel_obj_gap_vs_reference=float(max(gaps)) if gaps else None,
+                       min_rel_obj_gap_vs_reference=float(min(gaps)) if gaps else None,
                        exact_instances=len(gaps), limited_steps=len(proven),
                        steps_without_reference=no_reference,
                        max_proven_gap_limited=float(max(proven)) if proven else None,
@@ -239,7 +286,11 @@ def main(args) -> int:
     def document(done: bool) -> dict:
         return {"results": results,
                 "exactness": {"max_rel_obj_gap": float(max(all_gaps)) if all_gaps else None,
-                              "instances": len(all_gaps), "reference": reference},
+                              "min_rel_obj_gap": float(min(all_gaps)) if all_gaps else None,
+                              "instances": len(all_gaps), "reference": reference,
+                              "definition": "(fast path - reference) / max(|reference|, 1) over the steps the "
+                                            "fast path proved optimal; reference = the exact value of the "
+                                            "reference solver's engine sequence (bits fixed, re-solved)"},
                 "complete": done, "machine": _machine(), "steps": steps, "start_s": start, "config": config,
                 "versions": provenance.versions(),
                 "paper_ms": {"n8": 23, "n15": 71, "n25": 224, "machine": "MATLAB R2020a + Gurobi, i7-7500U"}}

@@ -28,6 +28,15 @@ def test_replay_is_exact_against_the_reference():
     fast = by["DAQP_BNB"]
     assert fast["default_solver"] and not by["SCIP"]["default_solver"]
     assert fast["time_limit_ms"] is not None and fast["time_limit_ms"] < 200
-    assert fast["exact_instances"] + fast["limited_steps"] == 4
+    assert fast["exact_instances"] + fast["limited_steps"] + fast["steps_without_reference"] >= 4
     assert len(gaps) == fast["exact_instances"] >= 3
-    assert max(gaps) <= 1e-5
+    assert max(gaps) <= 1e-6  # never worse than SCIP's engine sequence, scored exactly
+    assert min(gaps) >= -1e-4  # and not far better either (SCIP itself stops within 1e-6)
+
+
+def test_rel_gap_is_signed_with_a_floor():
+    from sumo_eacc.commands.bench import rel_gap
+
+    assert rel_gap(101.0, 100.0) == pytest.approx(0.01)
+    assert rel_gap(99.0, 100.0) == pytest.approx(-0.01)
+    assert rel_gap(2e-8, 4e-8) == pytest.approx(-2e-8)  # near-zero objectives compare absolutely
