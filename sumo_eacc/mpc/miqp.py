@@ -1017,7 +1017,9 @@ def _solve_native(red, binary_start, time_limit, rel_gap, settings, finish, dead
             if z_ws is not None:
                 ub, src = red.value(z_ws), "warm_start"
     if np.isfinite(ub):  # the B&B's fval_bound is in objective units (it adds vv itself)
-        st["fval_bound"] = ub - red.c + 1e-9 * max(1.0, abs(ub))
+        # only plans better than the warm start by more than a tenth of rel_gap (the fixed-bits
+        # QP and a B&B leaf agree only to ~1e-8 relative): a tie keeps the warm start
+        st["fval_bound"] = ub - red.c - 0.1 * rel_gap * max(1.0, abs(ub))
     if time_limit:
         left = (deadline - time.perf_counter()) if deadline is not None else time_limit
         if "daqp_setup" in costs:

@@ -119,6 +119,11 @@ TOML_CASES = {
 
 @pytest.mark.parametrize("name", sorted(TOML_CASES))
 def test_scenario_toml_values(name, corridor, inproc_error, no_sumo):
+    if name == "lead_profile_is_folder":
+        from sumo_eacc.config import data_dir
+
+        if data_dir(required=False) is None:  # the lead is then driven by SUMO: its profile is not read
+            pytest.skip("needs the data directory (without it the lead profile is not used)")
     old, new, needle = TOML_CASES[name]
     _replace(corridor / "scenario.toml", old, new)
     out = corridor.parent / "out"

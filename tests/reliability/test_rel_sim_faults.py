@@ -40,7 +40,12 @@ def test_vehicles_cut_in_vanish_teleport_and_the_bus_removed():
     s = r["summary"]
     _safe(s)
     ev = s["events"]
-    assert ev["cut_ins"] >= 1 and ev["leader_lost"] >= 2 and ev["teleports"] >= 1 and ev["bus_removed"] == 1, ev
+    from sumo_eacc.config import data_dir
+
+    # with the data directory the lead replays the Denver cycle and stands right ahead at 160 s
+    # (its removal is a second leader loss); without it SUMO drives the lead far out of range
+    lost = 2 if data_dir(required=False) is not None else 1
+    assert ev["cut_ins"] >= 1 and ev["leader_lost"] >= lost and ev["teleports"] >= 1 and ev["bus_removed"] == 1, ev
     assert (ev["bus_removed"], ev["cut_ins"], ev["leader_lost"], ev["teleports"]) == \
         (s["vanished"], s["cut_ins"], s["leader_vanished"], s["teleports"])
     assert "cutter" in r["leaders"]
