@@ -48,7 +48,7 @@ Statuses (``problem.status``): ``optimal`` (relative gap <= ``rel_gap``), ``user
 ``problem.solver_stats.extra_stats["gap"]``, ``bound`` the proven lower bound),
 ``infeasible`` (proven), ``infeasible_inaccurate`` (limit hit before any incumbent),
 ``solver_error``. ``extra_stats``: nodes, qp_solves, bound, gap, solve/setup time,
-incumbent_source (warm_start | rounding | relaxation | leaf | bnb), method.
+incumbent_source (warm_start | all_on | rounding | relaxation | leaf | bnb), method.
 
 ``solve_miqp(QPData, ...)`` is the same solver without CVXPY; ``CompiledProblem`` (in
 ``compiled.py``) skips CVXPY's per-solve overhead. ``limit_blas_threads`` (called once by
@@ -1007,6 +1007,11 @@ def _solve_native(red, binary_start, time_limit, rel_gap, settings, finish, dead
     st = dict(eps_prox=0.0, rel_subopt=0.1 * rel_gap)
     st.update(settings or {})
     ub, src, z_ws, solves = np.inf, "", None, 0
+    label = "warm_start"
+    if binary_start is None and nb:
+        # no previous plan: all bits on is the least restrictive sequence (it allows every force
+        # an off bit allows), so its exact value is an incumbent whenever the MIQP is feasible
+        binary_start, label = np.ones(nb), "all_on"
     if binary_start is not None:
         bits = np.clip(np.round(np.asarray(binary_start, float).ravel()), 0, 1)
         if bits.size == nb:
@@ -1015,7 +1020,7 @@ def _solve_native(red, binary_start, time_limit, rel_gap, settings, finish, dead
             _remember(costs, "cold_qp", time.perf_counter() - t_cold)
             solves += 1
             if z_ws is not None:
-                ub, src = red.value(z_ws), "warm_start"
+                ub, src = red.value(z_ws), label
     if np.isfinite(ub):  # the B&B's fval_bound is in objective units (it adds vv itself)
         # only plans better than the warm start by more than a tenth of rel_gap (the fixed-bits
         # QP and a B&B leaf agree only to ~1e-8 relative): a tie keeps the warm start
