@@ -246,13 +246,12 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
 
 def main(args) -> int:
     from ..mpc import solvers as S
+    from ..mpc.controller import AUTO
 
     try:
         steps = int(args.steps)
         start = float(args.start)
         horizons = [int(h) for h in str(args.horizons).split(",") if h]
-        from ..mpc.controller import AUTO
-
         if args.time_limit_ms is None:
             tl = AUTO
         elif str(args.time_limit_ms).lower() == "none":

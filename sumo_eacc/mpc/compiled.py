@@ -28,6 +28,7 @@ import scipy.sparse as sp
 
 import cvxpy as cp
 import cvxpy.settings as s
+from cvxpy.cvxcore.python import canonInterface
 from cvxpy.error import SolverError
 from cvxpy.problems.problem import SolverStats
 
@@ -54,21 +55,26 @@ class CompiledProblem:
         if data[s.INT_IDX]:
             raise ValueError("DAQP_BNB handles boolean variables only")
         self.reducer = Reducer()
-        self._bin_map = self._binary_map(inverse_data)
-        self._slices = self._variable_slices(inverse_data)
+        offsets = self._var_offsets(inverse_data)
+        self._bin_map = self._binary_map(offsets)
+        self._slices = self._variable_slices(offsets)
         self._build_maps()
-        self.violation = float("inf")
+        self._qp = None
         self.status = None
         self.value = None
         self.result = None
         self.stats = {}
 
-    def _binary_map(self, inverse_data):
-        """For each boolean variable of the problem: positions of its entries among the bits."""
+    def _var_offsets(self, inverse_data):
+        """Offsets of the problem's variables in the standard-form x (None if not found)."""
         offsets = None
         for inv in inverse_data:
             if hasattr(inv, "var_offsets") and hasattr(inv, "x_length") and inv.x_length == self.n_var:
                 offsets = inv.var_offsets
+        return offsets
+
+    def _binary_map(self, offsets):
+        """For each boolean variable of the problem: positions of its entries among the bits."""
         pos = {int(j): i for i, j in enumerate(self.bin_idx)}
         out = {}
         if offsets is None:
@@ -127,23 +133,19 @@ class CompiledProblem:
         self._ubT = None if pp.ub_tensor is None else sp.csr_matrix(pp.ub_tensor)
         self._lb0 = None if pp.lower_bounds is None else np.asarray(pp.lower_bounds, float)
         self._ub0 = None if pp.upper_bounds is None else np.asarray(pp.upper_bounds, float)
-        self._params = [(pid, col, pp.param_id_to_size.get(pid, 1), pp.id_to_param.get(pid))
-                        for pid, col in pp.param_id_to_col.items()]
-        self._n_theta = pp.total_param_size + 1
 
     def _theta(self):
-        from cvxpy.lin_ops import lin_op as lo
+        """CVXPY's flattened parameter vector (with the constant 1), as ``apply_parameters``."""
+        pp = self.param_prog
 
-        th = np.zeros(self._n_theta)
-        for pid, col, size, param in self._params:
-            if pid == lo.CONSTANT_ID:
-                th[col] = 1.0
-            else:
-                val = param.value
-                if val is None:
-                    raise ValueError(f"parameter {param.name()} has no value")
-                th[col:col + size] = np.asarray(val, float).ravel(order="F")
-        return th
+        def value(pid):
+            val = pp.id_to_param[pid].value
+            if val is None:
+                raise ValueError(f"parameter {pp.id_to_param[pid].name()} has no value")
+            return np.asarray(val, float)
+
+        return canonInterface.get_parameter_vector(pp.total_param_size, pp.param_id_to_col,
+                                                   pp.param_id_to_size, value)
 
     def qp_data(self) -> tuple[QPData, float]:
         """CVXPY's QP standard form for the current parameter values (and the offset)."""
@@ -175,9 +177,8 @@ class CompiledProblem:
 
         ``binary_start``: array over the problem's boolean entries (problem.variables() order),
         or {boolean variable: values}. Other options as for :class:`DAQP_BNB`.
-        Sets ``status``, ``value``, ``stats``, ``violation`` (:meth:`check_values` after
-        unpacking: the B&B's answer checked against CVXPY's own data) and the problem's
-        variables and status.
+        Sets ``status``, ``value``, ``stats`` and the problem's variables and status;
+        ``violation`` / :meth:`check_values` check the unpacked values against CVXPY's data.
         """
         t0 = time.perf_counter()
         o = dict(self.defaults)
@@ -193,18 +194,22 @@ class CompiledProblem:
         self._qp = qp
         self.result = res
         self._unpack(res, offset)
-        self.violation = self.check_values()
         self.status = self.problem.status
         self.value = self.problem.value
         self.stats = res.stats()
         self.stats.update(apply_time=t1 - t0, bnb_time=t2 - t1, total_time=time.perf_counter() - t0)
         return self.value
 
+    @property
+    def violation(self) -> float:
+        """:meth:`check_values` for the current variable values."""
+        return self.check_values()
+
     def check_values(self) -> float:
         """Largest violation of the standard-form constraints, bounds and integrality by the
         problem's *current variable values* (what a plan is built from), inf if any is
         missing or not finite. Checks the values, not the solver's claim."""
-        qp = getattr(self, "_qp", None)
+        qp = self._qp
         res = self.result
         if qp is None or self._slices is None or res is None or res.x is None:
             return float("inf")
@@ -250,13 +255,9 @@ class CompiledProblem:
         prob._status = status
         prob._solver_stats = SolverStats.from_dict(attr, self.solver.name())
 
-    def _variable_slices(self, inverse_data):
+    def _variable_slices(self, offsets):
         """(variable, offset, size, shape) for every problem variable, or None if any is not a
         plain slice of x (then the chain inverse is needed)."""
-        offsets = None
-        for inv in inverse_data:
-            if hasattr(inv, "var_offsets") and hasattr(inv, "x_length") and inv.x_length == self.n_var:
-                offsets = inv.var_offsets
         if offsets is None:
             return None
         out = []

@@ -45,6 +45,11 @@ REALTIME_BUDGET_FRACTION = 0.85
 AUTO = "auto"
 
 
+def realtime_budget_ms(dt_s: float) -> float:
+    """Search budget of the exact fast path per control step of ``dt_s`` seconds, in ms."""
+    return REALTIME_BUDGET_FRACTION * dt_s * 1000.0
+
+
 @dataclass
 class StopTarget:
     kind: str          # "red" | "bus_stop"
@@ -267,7 +272,7 @@ class MPCController:
         if s.solver_time_limit_ms is not None:
             return s.solver_time_limit_ms
         if self.solver == "DAQP_BNB":
-            return REALTIME_BUDGET_FRACTION * s.dt_s * 1000.0
+            return realtime_budget_ms(s.dt_s)
         return None
 
     def solve_instance(self, inst: Instance, time_limit_ms: float | None | str = AUTO

@@ -128,12 +128,13 @@ def plan_runs(quick: bool = False, solver: str | None = None, until_cap: float |
 
 def _limit_label(spec: dict, solver: str | None) -> str:
     """The per-step time limit a run had: its setting, else the fast path's real-time budget."""
-    from ..mpc.controller import REALTIME_BUDGET_FRACTION
+    from ..mpc.controller import realtime_budget_ms
+    from ..mpc.settings import MPCSettings
 
     if spec.get("solver_time_limit_ms"):
         return _f(spec["solver_time_limit_ms"], 0)
-    if solver == "DAQP_BNB":
-        return f"budget {REALTIME_BUDGET_FRACTION * 200.0:.0f}"
+    if solver == "DAQP_BNB":  # the paper runs use the default control step
+        return f"budget {realtime_budget_ms(MPCSettings().dt_s):.0f}"
     return "none"
 
 

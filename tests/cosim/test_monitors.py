@@ -12,35 +12,19 @@ import pytest
 
 from sumo_eacc.cosim.monitors import BusMonitor, SimEvents
 from sumo_eacc.cosim.observe import Sensed
-from sumo_eacc.mpc.observation import Command
 
 HERE = Path(__file__).resolve().parent
-
-
-class AlwaysFast:
-    """Test-only bad controller: always 15 m/s, ignores leaders, lights and stops."""
-
-    name = "always-fast"
-    horizon = 0
-    dt_s = 0.2
-
-    def reset(self):
-        pass
-
-    def step(self, obs):
-        return Command(speed_mps=15.0, accel_mps2=0.0, traction_N=0.0, brake_N=0.0, engine_on=True,
-                       gear=-1, mode="bad")
 
 
 def _run_bad(supervisor: bool, until: float = 300.0) -> dict:
     code = f"""
 import json, sys
 sys.path.insert(0, {str(HERE)!r})
-from test_monitors import AlwaysFast
+from bad_controllers import always_fast
 from sumo_eacc.scenario import load_scenario
 from sumo_eacc.cosim.driver import run_simulation, RunOptions
 sc = load_scenario("paper_corridor")
-r = run_simulation(sc, lambda vid: AlwaysFast(), RunOptions(until_s={until}, safety_supervisor={supervisor}))
+r = run_simulation(sc, lambda vid: always_fast(), RunOptions(until_s={until}, safety_supervisor={supervisor}))
 print(json.dumps(r.summary, default=str))
 """
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)

@@ -199,21 +199,6 @@ def test_monitor_jump_leader_vanished_and_program_change():
     assert ev["ev_leader_vanished"] == 0                          # it arrived: not lost
 
 
-class Reckless:
-    """Test-only unsafe controller: 16 m/s (above the 13.9 m/s limit), ignores everything."""
-
-    name = "reckless"
-    horizon = 0
-    dt_s = 0.2
-
-    def reset(self):
-        pass
-
-    def step(self, obs):
-        return Command(speed_mps=16.0, accel_mps2=0.0, traction_N=0.0, brake_N=0.0, engine_on=True, gear=-1,
-                       mode="reckless")
-
-
 @pytest.mark.sumo
 def test_unsafe_controller_trips_gap_speed_and_collision_monitors():
     """Complements tests/cosim/test_monitors.py (collisions, red lights, missed stops, negative
@@ -221,11 +206,11 @@ def test_unsafe_controller_trips_gap_speed_and_collision_monitors():
     the emergency-brake counter trips (the supervisor guards collisions, not d_s)."""
     code = f"""
 import json, sys
-sys.path[:0] = [{str(HERE)!r}, {str(HERE.parent / "mpc")!r}]
-from test_rel_safety import Reckless
+sys.path[:0] = [{str(HERE.parent / "cosim")!r}]
+from bad_controllers import reckless
 from sumo_eacc.scenario import load_scenario
 from sumo_eacc.cosim.driver import run_simulation, RunOptions
-r = run_simulation(load_scenario("paper_corridor"), lambda vid: Reckless(),
+r = run_simulation(load_scenario("paper_corridor"), lambda vid: reckless(),
                    RunOptions(until_s=40, safety_supervisor=SUP))
 print(json.dumps(r.summary, default=str))
 """
