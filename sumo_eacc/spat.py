@@ -410,6 +410,11 @@ def feasible_speeds(light: LightAhead, v_min_mps: float, v_max_mps: float,
         lo = d / r if r > 0 and r < INF else (0.0 if r == INF else INF)
         hi = d / g if g > 0 else INF
         lo, hi = max(lo, v_min_mps), min(hi, v_max_mps)
+        # round inwards: the arrival d/v computed in floating point must land in [g, r]
+        while 0.0 < hi < INF and d / hi < g:
+            hi = math.nextafter(hi, 0.0)
+        while 0.0 < lo < INF and d / lo > r:
+            lo = math.nextafter(lo, INF)
         if lo <= hi:
             out.append((lo, hi, w))
     out.sort(key=lambda x: x[0])

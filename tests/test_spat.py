@@ -8,7 +8,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from sumo_eacc.spat import (DEFAULT_V_MIN_MPS, GreenWave, LightAhead, PhaseSpec, SignalWindow,
+from sumo_eacc.spat import (DEFAULT_V_MIN_MPS, MIN_MARGIN_S, GreenWave, LightAhead, PhaseSpec, SignalWindow,
                             bus_stop_as_red, could_stop, feasible_speeds, green_wave_speed,
                             merge_windows, must_stop_for, signal_class, windows_from_program)
 
@@ -314,6 +314,7 @@ def _passes(la, v, margin, start_margin):
 def test_green_wave_property(lights, v_min, v_max, margin, start_margin):
     gw = green_wave_speed(lights, v_min, v_max, 10.0, margin_s=margin, start_margin_s=start_margin)
     first = min(lights, key=lambda l: l.distance_m)
+    eff_margin = max(margin, MIN_MARGIN_S)   # the function never plans to arrive at a green's end
     if gw.feasible:
         v = gw.v_ref_mps
         assert v_min - 1e-9 <= v <= v_max + 1e-9
@@ -328,14 +329,14 @@ def test_green_wave_property(lights, v_min, v_max, margin, start_margin):
             for k in range(50):
                 vv = v_min + (v - v_min) * k / 50
                 if vv < v - 1e-6:
-                    assert not _passes(first, vv, margin, start_margin)
+                    assert not _passes(first, vv, eff_margin, start_margin)
     else:
         assert gw.stop_at is first and gw.v_ref_mps == pytest.approx(min(10.0, v_max))
         for k in range(201):
             vv = v_min + (v_max - v_min) * k / 200
-            # stricter margins: arriving exactly as a green ends (t = end, margin 0) is a boundary
-            # the function may exclude (hypothesis found v_min = 0.5, t = 234.375 = green end)
-            assert not _passes(first, vv, margin + 1e-6, start_margin + 1e-6)
+            # stricter margins: arriving exactly on a window boundary (e.g. margin 0, t = 234.375 =
+            # green end, found by hypothesis) is a boundary the function may exclude
+            assert not _passes(first, vv, eff_margin + 1e-6, start_margin + 1e-6)
 
 
 def test_default_v_min_is_sensible():
