@@ -59,7 +59,8 @@ BLAS made the small dense products up to 100x slower.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+import os
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import scipy.linalg as sla
@@ -79,6 +80,8 @@ DEFAULT_BNB = "native"
 AUTO_RELAXATION_BITS = 10  # relaxation="auto": perspective relaxation from this many binaries on
 _INT_TOL = 1e-6  # a relaxation value within this of 0/1 counts as integral
 _POLISH_TOL = 1e-12  # bits further than this from 0/1 get a polishing QP (rounding alone: ~1e-7 errors)
+#: theta of ``perspective_shift`` in the native B&B (0 = off)
+PERSPECTIVE_THETA = float(os.environ.get("SUMO_EACC_PERSPECTIVE_THETA", "1.0"))
 DAQP_CLOCK_NODES = 32  # DAQP's B&B checks its time limit every this many nodes (measured)
 
 
@@ -191,6 +194,7 @@ class Reduced:
     slack_fill: list  # (pos in y, coefficients row over y, lower, upper, lb) for dropped slacks
     infeasible: bool = False
     rel: "Relaxation | None" = None  # tighter node relaxation (None: nodes use this problem)
+    squares: tuple | None = None  # semicontinuous squares (``perspective_shift``), native B&B only
     reg: dict = field(default_factory=dict)
 
     def to_x(self, z):
@@ -304,6 +308,29 @@ class _PerspectiveStructure:
         self.aux = aux
         self.ok = True
 
+    def signature(self, qp: QPData, tol=1e-12) -> bytes:
+        """Everything ``terms`` uses to decide which squares are on/off (signs, zeros, finite
+        bounds), not the ranges: equal signatures give the same (squares, bits)."""
+        G = qp.G.tocsr()
+        h = qp.h[self.rows]
+        gj, gb = G.data[self.pj], G.data[self.pb]
+        aux_r = np.array([r for _, r in self.aux], int)
+        masks = [np.abs(h) <= tol, gj > 0, gj < 0, gb * gj <= 0, qp.lb >= 0, np.isfinite(qp.lb),
+                 np.isfinite(qp.ub), np.abs(qp.beq[aux_r]) <= tol, qp.P.diagonal()[self.D] > 0]
+        return np.packbits(np.concatenate(masks)).tobytes()
+
+    def onoff_squares(self, qp: QPData):
+        """(indices, bits, P_ii) of the squares 1/2 P_ii x_i^2 with x_i = 0 whenever its bit is
+        0 (as ``terms``, cached per ``signature``; ranges are not needed here), or None."""
+        sig = self.signature(qp)
+        if getattr(self, "_sig", None) != sig:
+            t = self.terms(qp)
+            self._sig, self._onoff = sig, (None if t is None else (t[0], t[1]))
+        if self._onoff is None:
+            return None
+        idx, bidx = self._onoff
+        return idx, bidx, qp.P.diagonal()[idx]
+
     def terms(self, qp: QPData, tol=1e-12):
         n = qp.n
         G = qp.G.tocsr()
@@ -360,15 +387,11 @@ class _PerspectiveStructure:
         return sel, onoff[sel], lo[sel], hi[sel], diag[sel]
 
 
-def _perspective_relaxation(terms, qp, T, t0, kp, posz, bin_pos_y, H, f, A, gu, gl, lb, ub, flat,
-                            n_cuts, theta):
-    """Replace 1/2 P_ii x_i^2 by 1/2 P_ii (theta x_i^2 + (1 - theta) s_i tau_i) with
-    s_i tau_i >= 2 r x_i - r^2 n_b for cut ratios r: tangents of the perspective x_i^2 / n_b,
-    a lower bound of the term for fractional n_b, equal to it at n_b in {0, 1} up to the
-    tangent gap (leaves are solved with the exact objective).
-    """
+def _semicontinuous_squares(terms, qp, T, t0, kp, posz, bin_pos_y):
+    """The squares 1/2 p_i x_i^2 with x_i = a_i'z (no constant, no dropped slack) and x_i = 0
+    whenever its bit is 0: (rows a_i over z, the bits' positions in z, p_i, lo_i, hi_i), or None.
+    Negligible squares (< 1e-3 of the largest over their range) are left out."""
     idx, bidx, lo, hi, pii = terms
-    nz = H.shape[0]
     ybin = -np.ones(qp.n, int)
     ybin[qp.bin_idx] = bin_pos_y
     Ti = T[idx]
@@ -377,15 +400,70 @@ def _perspective_relaxation(terms, qp, T, t0, kp, posz, bin_pos_y, H, f, A, gu, 
     good = (np.abs(t0[idx]) <= 1e-12 * (1 + np.abs(hi))) & (
         np.bincount(rowof, weights=zneg, minlength=idx.size) == 0)
     mag = 0.5 * pii * np.maximum(lo ** 2, hi ** 2)
-    good &= mag > 1e-3 * max(1e-300, mag.max())  # negligible squares keep their plain form
+    good &= mag > 1e-3 * max(1e-300, mag.max())
     sel = np.flatnonzero(good)
     if sel.size == 0:
+        return None
+    return (T[idx[sel]][:, kp].toarray(), posz[ybin[bidx[sel]]], pii[sel], lo[sel], hi[sel])
+
+
+def _onoff_rows(sq, qp, T, t0, kp, posz, bin_pos_y, scale):
+    """``onoff_squares`` over z: (rows a_i, bit positions, P_ii) for ``perspective_shift``;
+    squares whose x_i has a constant or a dropped slack in its expression are left out."""
+    if sq is None:
+        return None
+    idx, bidx, pii = sq
+    ybin = -np.ones(qp.n, int)
+    ybin[qp.bin_idx] = bin_pos_y
+    Ti = T[idx]
+    rowof = np.repeat(np.arange(idx.size), np.diff(Ti.indptr))
+    dropped = np.bincount(rowof, weights=(posz[Ti.indices] < 0).astype(float), minlength=idx.size)
+    good = (np.abs(t0[idx]) <= 1e-12 * max(1.0, scale)) & (dropped == 0) & (pii > 0)
+    sel = np.flatnonzero(good)
+    if sel.size == 0:
+        return None
+    return T[idx[sel]][:, kp].toarray(), posz[ybin[bidx[sel]]], pii[sel]
+
+
+def perspective_shift(H, f, squares, z_ref, theta=1.0):
+    """Exact reformulation of the semicontinuous squares that tightens the relaxation.
+
+    For a square 1/2 p x^2 with x = a'z, x = 0 when its bit n = 0, and any reference value t:
+    1/2 p x^2 = 1/2 p x^2 + theta p t (1/2 t (n^2 - n) + x (1 - n)) at every point with n in
+    {0, 1} that satisfies the constraints (the added term vanishes there), so the MIQP is
+    unchanged; the Hessian block p[(a - theta t e)(a - theta t e)' + theta (1 - theta) t^2 e e']
+    stays PSD for theta in [0, 1]. With theta = 1 the term equals its perspective p x^2 / (2n)
+    on the ray x = n t, so relaxations near the reference (the warm start's x) are nearly as
+    tight as the perspective relaxation, in a plain QP: DAQP's own B&B can use it.
+    Returns new (H, f).
+    """
+    A, bz, p = squares[:3]
+    t = A @ z_ref
+    c = theta * p * t
+    H = H.copy()
+    f = f.copy()
+    np.add.at(H, (bz, bz), theta * p * t * t)
+    np.add.at(f, bz, -0.5 * theta * p * t * t)
+    f += A.T @ c
+    M = np.zeros_like(H)
+    np.add.at(M, bz, c[:, None] * A)  # rows bz: sum of c_i a_i'
+    H -= M + M.T
+    return 0.5 * (H + H.T), f
+
+
+def _perspective_relaxation(terms, qp, T, t0, kp, posz, bin_pos_y, H, f, A, gu, gl, lb, ub, flat,
+                            n_cuts, theta):
+    """Replace 1/2 P_ii x_i^2 by 1/2 P_ii (theta x_i^2 + (1 - theta) s_i tau_i) with
+    s_i tau_i >= 2 r x_i - r^2 n_b for cut ratios r: tangents of the perspective x_i^2 / n_b,
+    a lower bound of the term for fractional n_b, equal to it at n_b in {0, 1} up to the
+    tangent gap (leaves are solved with the exact objective).
+    """
+    sc = _semicontinuous_squares(terms, qp, T, t0, kp, posz, bin_pos_y)
+    if sc is None:
         return H, f, A, gu, gl, lb, ub, flat, 0
-    Tz = T[idx[sel]][:, kp].toarray()
-    bz = posz[ybin[bidx[sel]]]
-    k = sel.size
-    p = pii[sel]
-    los, his = lo[sel], hi[sel]
+    Tz, bz, p, los, his = sc
+    nz = H.shape[0]
+    k = bz.size
     sig = np.maximum(np.maximum(los ** 2, his ** 2), 1e-12)
     H = H - (1 - theta) * (Tz.T * p) @ Tz
     H = 0.5 * (H + H.T)
@@ -486,6 +564,7 @@ class Reducer:
         self.rho_rel = rho_rel
         self.delta_rel = delta_rel
         self._key = None
+        self._T_cache = None  # (Aeq values, LU of the basis, T, P values, H over y)
         self._presolve_cache = {}
         self.costs = {}  # running cost estimates of the native B&B's fixed parts (s)
 
@@ -543,37 +622,57 @@ class Reducer:
         if key != self._key:
             self._choose_pivots(qp)
             self._key = key
+            self._T_cache = None
         n = qp.n
         B, Nn = self.basic, self.nonbasic
         ny = Nn.size
         A = qp.Aeq.tocsr()
         t0 = np.zeros(n)
+        # T depends on the equality matrix only, H also on P: in closed loop both repeat for
+        # many steps (they change with the predicted gears), so they are kept while unchanged
+        a_key = A.data.tobytes()
+        cache = self._T_cache if self._T_cache is not None and self._T_cache[0] == a_key else None
         if B.size:
-            Ar = A[self.rows]
-            AB = Ar[:, B].tocsc()
-            rhs = np.column_stack([qp.beq[self.rows], Ar[:, Nn].toarray()])
-            try:
-                sol = spla.splu(AB).solve(rhs)
-                ok = bool(np.all(np.isfinite(sol)) and np.abs(sol).max() < 1e10)
-            except RuntimeError:
-                ok = False
+            if cache is not None:
+                _, lu, T = cache[:3]
+                sol0 = lu.solve(qp.beq[self.rows])
+                ok = bool(np.all(np.isfinite(sol0)))
+            else:
+                Ar = A[self.rows]
+                AB = Ar[:, B].tocsc()
+                rhs = np.column_stack([qp.beq[self.rows], Ar[:, Nn].toarray()])
+                try:
+                    lu = spla.splu(AB)
+                    sol = lu.solve(rhs)
+                    ok = bool(np.all(np.isfinite(sol)) and np.abs(sol).max() < 1e10)
+                except RuntimeError:
+                    ok = False
+                if ok:
+                    sol0 = sol[:, 0]
+                    TB = sol[:, 1:]
+                    TB[np.abs(TB) < 1e-14 * max(1.0, np.abs(TB).max())] = 0.0
+                    stack = sp.vstack([sp.identity(ny, format="csr"), sp.csr_matrix(-TB)], format="csr")
+                    T = stack[self._inv_order(n)]
             if not ok:
+                self._T_cache = None
                 if _retry:
                     self._choose_pivots(qp)
                     return self.reduce(qp, _retry=False, relax=relax)
                 raise np.linalg.LinAlgError("singular equality basis")
-            t0[B] = sol[:, 0]
-            TB = sol[:, 1:]
-            TB[np.abs(TB) < 1e-14 * max(1.0, np.abs(TB).max())] = 0.0
-            stack = sp.vstack([sp.identity(ny, format="csr"), sp.csr_matrix(-TB)], format="csr")
-            T = stack[self._inv_order(n)]
+            t0[B] = sol0
         else:
-            T = sp.identity(n, format="csr")
+            lu, T = None, sp.identity(n, format="csr")
         tm.append(time.perf_counter())
         # objective over y
         P = qp.P.tocsr()
-        H = (T.T @ (P @ T)).toarray()
-        H = 0.5 * (H + H.T)
+        p_key = P.data.tobytes()
+        if cache is not None and cache[3] == p_key:
+            H = cache[4]
+        else:
+            H = (T.T @ (P @ T)).toarray()
+            H = 0.5 * (H + H.T)
+        self._T_cache = (a_key, lu, T, p_key, H)
+        H = H.copy()
         Pt0 = P @ t0
         f = np.asarray(T.T @ (Pt0 + qp.q)).ravel()
         c = float(0.5 * t0 @ Pt0 + qp.q @ t0 + qp.offset)
@@ -690,12 +789,16 @@ class Reducer:
         rel = None
         HR, fR, AR, guR, glR, lbR, ubR, flatR = H.copy(), f.copy(), GAk, gu, gl, lbK, ubK, flatz
         n_persp = n_pairs = 0
-        if relax and self.perspective and bpz.size:
+        terms = squares = None
+        if self.perspective and bpz.size:
             pkey2 = (_pattern_hash(qp.P.tocsr(), qp.G.tocsr(), qp.Aeq.tocsr()), tuple(qp.bin_idx.tolist()))
             if getattr(self, "_persp_key", None) != pkey2:
                 self._persp = _PerspectiveStructure(qp)
                 self._persp_key = pkey2
-            terms = self._persp.terms(qp) if self._persp.ok else None
+            if self._persp.ok and not relax:
+                squares = _onoff_rows(self._persp.onoff_squares(qp), qp, T, t0, kp, posz,
+                                      self.bin_pos_y_of(qp), scale)
+            terms = self._persp.terms(qp) if (self._persp.ok and relax) else None
             if terms is not None:
                 HR, fR, AR, guR, glR, lbR, ubR, flatR, n_persp = _perspective_relaxation(
                     terms, qp, T, t0, kp, posz, self.bin_pos_y_of(qp), HR, fR, AR, guR, glR, lbR, ubR,
@@ -720,7 +823,7 @@ class Reducer:
         return Reduced(H=np.ascontiguousarray(HE), f=fE, c=c, vv=vvE, A=np.ascontiguousarray(GAk),
                        bu=np.concatenate([ubK, gu]), bl=np.concatenate([lbK, gl]),
                        bin_pos=bpz, T=T, t0=t0, keep=kp, slack_fill=fill,
-                       infeasible=infeasible, rel=rel,
+                       infeasible=infeasible, rel=rel, squares=squares,
                        reg=dict(rho=rho, delta=delta, n_flat=int(flatz.sum()), n_dropped=len(fill),
                                 n_pairs=n_pairs, n_persp=n_persp))
 
@@ -1021,6 +1124,11 @@ def _solve_native(red, binary_start, time_limit, rel_gap, settings, finish, dead
             solves += 1
             if z_ws is not None:
                 ub, src = red.value(z_ws), label
+    if z_ws is not None and red.squares is not None and PERSPECTIVE_THETA > 0:
+        # exact reformulation around the warm start: same MIQP, tighter node relaxations
+        H2, f2 = perspective_shift(red.H, red.f, red.squares, z_ws, PERSPECTIVE_THETA)
+        red = replace(red, H=H2, f=f2)
+        ub = red.value(z_ws)
     if np.isfinite(ub):  # the B&B's fval_bound is in objective units (it adds vv itself)
         # only plans better than the warm start by more than a tenth of rel_gap (the fixed-bits
         # QP and a B&B leaf agree only to ~1e-8 relative): a tie keeps the warm start

@@ -244,3 +244,52 @@ def test_compiled_path_checks_its_answer_against_the_standard_form(hmpc8):
     assert hmpc8.problem.problem.value == pytest.approx(r.objective)
     ref = scip_value(hmpc8.problem.problem)
     assert rel(r.objective, ref) < 1e-5
+
+
+def _reduced(hmpc8, kind, seed=0):
+    prob = hmpc8.problem
+    inst, *_ = hmpc8.build_instance(observation(kind, seed=seed))
+    prob.set(inst)
+    qp, _ = prob.compiled().qp_data()
+    return qp
+
+
+def test_perspective_shift_is_exact_at_integer_points_and_tightens(hmpc8):
+    """The shifted MIQP has the same value for every engine sequence (bits fixed), a PSD
+    Hessian, and a root relaxation that is still a lower bound and tighter than the plain one."""
+    from sumo_eacc.mpc.miqp import _fixed_solve, _root_bound, perspective_shift
+    from dataclasses import replace
+
+    qp = _reduced(hmpc8, "follow", seed=1)
+    red = Reducer().reduce(qp, relax=False)
+    assert red.squares is not None and red.squares[1].size == 2 * hmpc8.settings.horizon  # both squares per step
+    nb = red.bin_pos.size
+    z_ref = _fixed_solve(red, np.ones(nb))
+    res = solve_miqp(qp, reducer=Reducer(), method="native")
+    rng = np.random.default_rng(0)
+    for theta in (0.5, 1.0):
+        H2, f2 = perspective_shift(red.H, red.f, red.squares, z_ref, theta)
+        shifted = replace(red, H=H2, f=f2)
+        assert np.linalg.eigvalsh(H2).min() > -1e-9 * np.abs(H2).max()
+        for bits in [np.ones(nb), np.zeros(nb)] + [rng.integers(0, 2, nb).astype(float) for _ in range(6)]:
+            z1, z2 = _fixed_solve(red, bits), _fixed_solve(shifted, bits)
+            assert (z1 is None) == (z2 is None)
+            if z1 is not None:
+                assert rel(shifted.value(z2), red.value(z1)) < 1e-7, (theta, bits)
+        root_plain, root_shift = _root_bound(red), _root_bound(shifted)
+        assert root_shift <= res.obj + 1e-6 * abs(res.obj)
+        assert root_shift > root_plain + 1e-3 * abs(res.obj), (theta, root_plain, root_shift, res.obj)
+
+
+def test_reducer_cache_equals_a_fresh_reduction(hmpc8):
+    """The kept basis factorization / Hessian (equality values unchanged) give exactly what a
+    fresh reducer computes for the next instance."""
+    qa, qb = _reduced(hmpc8, "follow", 0), _reduced(hmpc8, "follow", 1)
+    assert np.array_equal(qa.Aeq.data, qb.Aeq.data) and not np.array_equal(qa.beq, qb.beq)
+    kept = Reducer()
+    kept.reduce(qa, relax=False)
+    assert kept._T_cache is not None
+    r1, r2 = kept.reduce(qb, relax=False), Reducer().reduce(qb, relax=False)
+    for name in ("H", "f", "A", "bu", "bl", "t0"):
+        np.testing.assert_allclose(getattr(r1, name), getattr(r2, name), rtol=1e-12, atol=1e-12)
+    assert r1.c == pytest.approx(r2.c, rel=1e-12)
