@@ -6,8 +6,9 @@
 2. Replay: for each formulation (hmpc, baseline), horizon (8, 15, 25) and solver, a fresh
    controller processes the same observation sequence; each step's instance is built once from
    the fast path's own previous plan, then solved by every solver, so all see the same
-   instances. Timing covers parameter update, the CVXPY call and unpacking. The exact rows are
-   checked against the reference solver (SCIP, or Gurobi where usable): relative objective gap.
+   instances. Timing covers parameter update, the CVXPY call and unpacking; each solver is timed
+   in its own pass over the stored instances. The exact rows are checked against the reference
+   solver (SCIP, or Gurobi where usable): relative objective gap.
 """
 
 from __future__ import annotations
@@ -160,12 +161,18 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
            time_limit_ms, other_limit_ms: float | None = None) -> tuple[list[dict], list[float]]:
     """Time every solver on the same instances; exactness of the fast path against ``reference``.
 
+    Two passes: the fast path runs the observation sequence in closed loop (each step's instance
+    built from its own previous plan) and the instances are kept; then every other solver solves
+    those same instances (the qp-form ones warm-started from the same previous plan). Timing
+    each solver in its own pass keeps one solver's caches and threads out of another's times.
+
     ``time_limit_ms``: the fast path's limit (``controller.AUTO`` = its real-time budget,
     None = unlimited). Returns the rows and the signed relative objective gaps (``rel_gap``:
     positive = the fast path is worse than the reference's engine sequence, scored exactly by
-    ``ExactValue``) of the steps the fast path proved optimal (the exact rows); steps stopped by the limit are reported in the row
-    (count, largest proven gap, largest gap to the reference). ``other_limit_ms`` caps every
-    other solve; an instance without a usable reference is counted, not compared.
+    ``ExactValue``) of the steps the fast path proved optimal (the exact rows); steps stopped by
+    the limit are reported in the row (count, largest proven gap, largest gap to the reference).
+    ``other_limit_ms`` caps every other solve; an instance without a usable reference is
+    counted, not compared.
     """
     from ..mpc import solvers as S
     from ..mpc.controller import AUTO, MPCController
@@ -173,24 +180,13 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
 
     driver = MPCController(MPCSettings(formulation=formulation, horizon=horizon, solver="default"))
     limit = driver.time_limit_ms() if time_limit_ms == AUTO else time_limit_ms
-    others = {}
-    for name in solvers_:
-        if name == driver.solver:
-            continue
-        try:
-            others[name] = MPCController(MPCSettings(formulation=formulation, horizon=horizon, solver=name))
-        except InputError:
-            continue
-    scorer = None
-    if reference in others and others[reference].problem.n is not None:
-        scorer = ExactValue(others[reference].problem, reference)
-    times = {driver.solver: []} | {n: [] for n in others}
-    optimal = {n: 0 for n in times}
-    gaps, limited_gaps, proven = [], [], []
-    no_reference = 0
+    times = {driver.solver: []}
+    optimal = {driver.solver: 0}
+    steps = []  # (instance, previous plan, result) of the fast path
+    proven = []
     for obs in observations:
         inst, *_ = driver.build_instance(obs)
-        base = inst.copy()
+        base, prev = inst.copy(), driver.prev_plan
         t0 = time.perf_counter()
         plan, res = driver.solve_instance(inst, limit)
         times[driver.solver].append((time.perf_counter() - t0) * 1000.0)
@@ -199,30 +195,46 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
             st = driver.problem.problem.solver_stats
             extra = (st.extra_stats or {}) if st is not None else {}
             proven.append(float(extra.get("gap", float("inf"))))
+        steps.append((base, prev, res))
         if plan is not None:
             driver.prev_plan, driver.plan_age = plan, 0
             driver.n_applied = float(plan.engine_on[0])
             driver.f_applied_kN = float(plan.traction_kN[0])
-        ref_obj = None
-        for name, ctrl in others.items():
+    gaps, limited_gaps = [], []
+    no_reference = 0
+    for name in solvers_:
+        if name == driver.solver:
+            continue
+        try:
+            ctrl = MPCController(MPCSettings(formulation=formulation, horizon=horizon, solver=name))
+        except InputError:
+            continue
+        scorer = None
+        if name == reference and ctrl.problem.n is not None:
+            scorer = ExactValue(ctrl.problem, reference)
+        times[name], optimal[name] = [], 0
+        for base, prev, res in steps:
             other = base.copy()
             if ctrl.problem.shape.power_form == "qp":
-                ctrl.prev_plan, ctrl.plan_age = driver.prev_plan, 0
+                ctrl.prev_plan, ctrl.plan_age = prev, 0
             t0 = time.perf_counter()
             _, r = ctrl.solve_instance(other, other_limit_ms)
             times[name].append((time.perf_counter() - t0) * 1000.0)
             optimal[name] += r.group == S.OPTIMAL
+            if name != reference:
+                continue
             # SCIP's "gaplimit" (proven within its 1e-6 gap) comes through CVXPY as
             # optimal_inaccurate, like its time limit: both count, as usable checked plans
-            if name == reference and r.usable:
+            ref_obj = None
+            if r.usable:
                 ref_obj = r.objective
                 if scorer is not None and ctrl.problem.n.value is not None:
                     ref_obj = scorer(ctrl.problem.n.value)
-        if reference in others and ref_obj is None:
-            no_reference += 1
-        if ref_obj is not None and res.usable:
-            gap = rel_gap(res.objective, ref_obj)
-            (gaps if res.group == S.OPTIMAL else limited_gaps).append(gap)
+            if ref_obj is None:
+                no_reference += 1
+            elif res.usable:
+                gap = rel_gap(res.objective, ref_obj)
+                (gaps if res.group == S.OPTIMAL else limited_gaps).append(gap)
     rows = []
     for name, ts in times.items():
         arr = np.asarray(ts)
@@ -232,12 +244,12 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
                "p95_ms": float(np.percentile(arr, 95)), "p99_ms": float(np.percentile(arr, 99)),
                "max_ms": float(arr.max()), "steps": int(arr.size),
                "optimal_fraction": optimal[name] / max(arr.size, 1),
-               "time_limit_ms": limit if fast else None}
+               "time_limit_ms": limit if fast else other_limit_ms}
         if fast and reference:
             row.update(max_rel_obj_gap_vs_reference=float(max(gaps)) if gaps else None,
                        min_rel_obj_gap_vs_reference=float(min(gaps)) if gaps else None,
                        exact_instances=len(gaps), limited_steps=len(proven),
-                       steps_without_reference=no_reference,
+                       steps_without_reference=no_reference if reference in times else None,
                        max_proven_gap_limited=float(max(proven)) if proven else None,
                        max_rel_obj_gap_limited=float(max(limited_gaps)) if limited_gaps else None)
         rows.append(row)
@@ -295,12 +307,21 @@ def main(args) -> int:
                 "paper_ms": {"n8": 23, "n15": 71, "n25": 224, "machine": "MATLAB R2020a + Gurobi, i7-7500U"}}
 
     for f in formulations:
-        kind = "miqcqp" if f == "hmpc" else "convex"
-        names = args.solvers.split(",") if args.solvers else sorted(set(S.installed(kind) + (S.installed("miqp") if f == "hmpc" else [])))
-        if reference not in names:
-            names.append(reference)
+        if args.solvers:
+            names = args.solvers.split(",")
+        elif f == "hmpc":
+            names = sorted(set(S.installed("miqcqp") + S.installed("miqp")))
+        else:  # the engine-on QCQP: its convex solvers and the "qp" form's DAQP; SCIP (a
+            # branch & cut MINLP solver, minutes per horizon on this convex problem) on request
+            names = sorted(set(S.installed("convex") + S.installed("miqp")) - {"SCIP"})
+            if "DAQP" in S.cp.installed_solvers():
+                names.append("DAQP")
+        # the baseline (convex): CLARABEL's interior point on the paper's QCQP is the reference
+        ref_f = reference if f == "hmpc" else (args.reference or "CLARABEL")
+        if ref_f is not None and ref_f not in names:
+            names.append(ref_f)
         for n in horizons:
-            rows, gaps = replay(observations, f, n, names, reference, tl, ref_tl)
+            rows, gaps = replay(observations, f, n, names, ref_f, tl, ref_tl)
             results += rows
             all_gaps += gaps
             for r in rows:

@@ -82,6 +82,11 @@ def _resolve_solver(settings: MPCSettings) -> tuple[str, str]:
             if "DAQP_BNB" in fast:
                 return "DAQP_BNB", "qp"
             return solvers.installed("miqcqp")[0], "qcqp"
+        # the engine-on QP through the same compiled path (no bits: one DAQP solve per cut
+        # round); measured on the recorded corridor steps equal to CLARABEL's QCQP optimum
+        # (sumo-eacc bench) at a tenth of the time
+        if "DAQP_BNB" in solvers.installed("miqp"):
+            return "DAQP_BNB", "qp"
         return "CLARABEL", "qcqp"
     if name == "DAQP_BNB":
         return name, "qp"

@@ -940,8 +940,15 @@ class _QP:
         return flag, None, np.nan
 
 
-def _fixed_solve(red, bits, z_start=None):
-    """The QP with all bits fixed (cold DAQP solve, warm from ``z_start``); None if it fails."""
+def _fixed_solve(red, bits, z_start=None, memory=None):
+    """The QP with all bits fixed (cold DAQP solve, warm from ``z_start``); None if it fails.
+
+    ``memory`` (a dict kept per problem): the multipliers of the last solve are kept there and
+    start the next one (``dual_start``: DAQP's initial working set). In closed loop the active
+    set changes little from step to step: about half the time of a cold solve at N = 15. DAQP
+    still solves the QP to optimality from that start; a stale or mismatched start only costs
+    iterations.
+    """
     daqp = _daqp()
     bu = red.bu.copy()
     bl = red.bl.copy()
@@ -952,7 +959,11 @@ def _fixed_solve(red, bits, z_start=None):
         zs = np.array(z_start, float)
         zs[red.bin_pos] = bits
         kw["primal_start"] = zs
-    z, fv, flag, _ = daqp.solve(red.H, red.f, red.A, bu, bl, np.zeros(bu.size, dtype=np.int32), **kw)
+    elif memory is not None and getattr(memory.get("fixed_lam"), "size", -1) == bu.size:
+        kw["dual_start"] = memory["fixed_lam"]
+    z, fv, flag, info = daqp.solve(red.H, red.f, red.A, bu, bl, np.zeros(bu.size, dtype=np.int32), **kw)
+    if memory is not None:
+        memory["fixed_lam"] = np.array(info["lam"]) if flag in (1, 2) and "lam" in info else None
     return np.array(z) if flag in (1, 2) else None
 
 
@@ -1118,9 +1129,11 @@ def _solve_native(red, binary_start, time_limit, rel_gap, settings, finish, dead
     if binary_start is not None:
         bits = np.clip(np.round(np.asarray(binary_start, float).ravel()), 0, 1)
         if bits.size == nb:
+            cold = getattr(costs.get("fixed_lam"), "size", -1) != red.bu.size
             t_cold = time.perf_counter()
-            z_ws = _fixed_solve(red, bits)
-            _remember(costs, "cold_qp", time.perf_counter() - t_cold)
+            z_ws = _fixed_solve(red, bits, memory=costs)
+            if cold:  # the reserve for the root bound and the polish needs a cold QP's cost
+                _remember(costs, "cold_qp", time.perf_counter() - t_cold)
             solves += 1
             if z_ws is not None:
                 ub, src = red.value(z_ws), label

@@ -119,3 +119,27 @@ def test_time_limited_step_returns_a_usable_plan_with_its_gap():
         if r.group == solvers.LIMIT:
             gap = c.problem.problem.solver_stats.extra_stats["gap"]
             assert np.isfinite(gap) and gap >= 0
+
+
+@pytest.mark.parametrize("kind", ["follow", "red", "green-wave", "bus-stop", "free"])
+def test_baseline_default_equals_clarabel_on_the_paper_qcqp(kind):
+    """The baseline's default (the engine-on "qp" form through DAQP_BNB's compiled path, P_max
+    by tangent cuts) reaches the optimum of the paper's QCQP solved by CLARABEL."""
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from instances import observation
+
+    fast = make_controller("baseline", horizon=15)
+    ref = make_controller("baseline", horizon=15, solver="CLARABEL")
+    assert fast.solver == "DAQP_BNB" and fast.problem.shape.power_form == "qp"
+    for seed in range(2):
+        obs = observation(kind, seed=seed)
+        inst, *_ = fast.build_instance(obs)
+        plan, res = fast.solve_instance(inst.copy(), None)
+        _, r_ref = ref.solve_instance(inst.copy(), None)
+        assert res.usable and r_ref.usable
+        assert np.all(plan.engine_on == 1.0)
+        assert abs(res.objective - r_ref.objective) <= 1e-6 * max(1.0, abs(r_ref.objective)), \
+            (kind, seed, res.objective, r_ref.objective)
