@@ -1150,7 +1150,7 @@ def _solve_native(red, binary_start, time_limit, rel_gap, settings, finish, dead
         left = (deadline - time.perf_counter()) if deadline is not None else time_limit
         if "daqp_setup" in costs:
             # DAQP looks at the clock every 32 nodes: up to 32 nodes past its limit
-            reserve = (costs["daqp_setup"] + 2.3 * costs.get("cold_qp", 0.0)  # root bound + polish
+            reserve = (costs["daqp_setup"] + 3.3 * costs.get("cold_qp", 0.0)  # root bound, all-on, polish
                        + DAQP_CLOCK_NODES * costs.get("node", 0.0) + 1e-3)
         else:  # first solve of this problem: no estimate yet
             reserve = 0.25 * time_limit
@@ -1175,6 +1175,13 @@ def _solve_native(red, binary_start, time_limit, rel_gap, settings, finish, dead
             v = red.value(z_bb)
             if v < best_val:
                 best, best_src, best_val = z_bb, "bnb", v
+        if nb and label != "all_on":
+            # the all-on sequence allows everything an off bit allows: a time-limited step is
+            # never worse than driving with the engine on (a stale warm start can be far worse)
+            z_on = _fixed_solve(red, np.ones(nb))
+            solves += 1
+            if z_on is not None and red.value(z_on) < best_val:
+                best, best_src, best_val = z_on, "all_on", red.value(z_on)
         t_cold = time.perf_counter()
         bound = _root_bound(red)
         _remember(costs, "cold_qp", time.perf_counter() - t_cold)

@@ -162,6 +162,29 @@ def test_time_limit_returns_a_feasible_incumbent_with_a_gap():
     assert elapsed < limit + 0.3  # generous: the 2 cores are shared with other jobs
 
 
+def test_time_limited_step_is_never_worse_than_engine_on():
+    """A stale warm start (engine off throughout) and no time to search: the returned plan is
+    at least as good as the all-on sequence's exact value."""
+    c = MPCController(MPCSettings(formulation="hmpc", horizon=25, solver="DAQP_BNB"))
+    inst, *_ = c.build_instance(observation("follow", seed=0))
+    c.problem.set(inst)
+    qp, _ = c.problem.compiled().qp_data()
+    nb = qp.bin_idx.size
+    on = solve_miqp(qp, binary_start=np.ones(nb), reducer=Reducer(), node_limit=None, method="native",
+                    time_limit=None)
+    red = Reducer().reduce(qp, relax=False)
+    from sumo_eacc.mpc.miqp import _fixed_solve
+
+    z_on = _fixed_solve(red, np.ones(nb))
+    all_on_value = qp.objective(red.to_x(z_on))
+    res = solve_miqp(qp, binary_start=np.zeros(nb), reducer=Reducer(), method="native", time_limit=1e-5)
+    assert res.status in ("user_limit", "optimal") and res.x is not None
+    assert res.obj <= all_on_value + 1e-6 * abs(all_on_value)
+    assert res.obj >= on.obj - 1e-6 * abs(on.obj)
+    if res.status == "user_limit":
+        assert res.incumbent_source in ("all_on", "bnb")
+
+
 def test_compiled_problem_equals_prob_solve(family):
     fam, sets = family
     comp = CompiledProblem(fam.problem)
