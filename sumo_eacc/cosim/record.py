@@ -252,6 +252,7 @@ def deferred_sigint():
 def _tmp(out_dir: Path, name: str) -> Path:
     fd, path = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=out_dir)
     os.close(fd)
+    os.chmod(path, 0o644)  # mkstemp makes 0600: results are meant to be shared like any output
     return Path(path)
 
 

@@ -62,6 +62,7 @@ def test_write_and_resummarize(tmp_path, fmt):
     s = record.summarize(tr, CONFIG, VERSIONS)
     files = record.write_results(tmp_path, tr, s, fmt)
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted(files)
+    assert all(p.stat().st_mode & 0o044 == 0o044 for p in files.values())  # readable like any output
     back = record.read_trace(files[f"trace.{fmt}"])
     s2 = record.summarize(back, json.loads(files["summary.json"].read_text())["config"], VERSIONS)
     assert s2 == json.loads(files["summary.json"].read_text())
