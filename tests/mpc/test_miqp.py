@@ -280,7 +280,7 @@ def _reduced(hmpc8, kind, seed=0):
 def test_perspective_shift_is_exact_at_integer_points_and_tightens(hmpc8):
     """The shifted MIQP has the same value for every engine sequence (bits fixed), a PSD
     Hessian, and a root relaxation that is still a lower bound and tighter than the plain one."""
-    from sumo_eacc.mpc.miqp import _fixed_solve, _root_bound, perspective_shift
+    from sumo_eacc.mpc.miqp import _fixed_solve, _root_bound, perspective_reference, perspective_shift
     from dataclasses import replace
 
     qp = _reduced(hmpc8, "follow", seed=1)
@@ -291,7 +291,7 @@ def test_perspective_shift_is_exact_at_integer_points_and_tightens(hmpc8):
     res = solve_miqp(qp, reducer=Reducer(), method="native")
     rng = np.random.default_rng(0)
     for theta in (0.5, 1.0):
-        H2, f2 = perspective_shift(red.H, red.f, red.squares, z_ref, theta)
+        H2, f2 = perspective_shift(red.H, red.f, red.squares, perspective_reference(red.squares, z_ref), theta)
         shifted = replace(red, H=H2, f=f2)
         assert np.linalg.eigvalsh(H2).min() > -1e-9 * np.abs(H2).max()
         for bits in [np.ones(nb), np.zeros(nb)] + [rng.integers(0, 2, nb).astype(float) for _ in range(6)]:
@@ -316,3 +316,26 @@ def test_reducer_cache_equals_a_fresh_reduction(hmpc8):
     for name in ("H", "f", "A", "bu", "bl", "t0"):
         np.testing.assert_allclose(getattr(r1, name), getattr(r2, name), rtol=1e-12, atol=1e-12)
     assert r1.c == pytest.approx(r2.c, rel=1e-12)
+
+
+def test_perspective_reference_fills_off_steps_from_the_nearest_on_step():
+    from sumo_eacc.mpc.miqp import perspective_reference
+
+    # two families over bits at z positions 10..14: x_fam0,k = z_k, x_fam1,k = 2 z_k
+    nz = 15
+    A = np.zeros((10, nz))
+    for k in range(5):
+        A[k, k] = 1.0
+        A[5 + k, k] = 2.0
+    bz = np.concatenate([np.arange(10, 15), np.arange(10, 15)])
+    sq = (A, bz, np.ones(10))
+    z = np.zeros(nz)
+    z[[1, 4]] = [3.0, 5.0]  # on at steps 1 and 4
+    mem = {}
+    t = perspective_reference(sq, z, mem)
+    np.testing.assert_allclose(t[:5], [3.0, 3.0, 3.0, 5.0, 5.0])
+    np.testing.assert_allclose(t[5:], [6.0, 6.0, 6.0, 10.0, 10.0])
+    # engine off throughout: the last call's values are kept
+    t2 = perspective_reference(sq, np.zeros(nz), mem)
+    np.testing.assert_allclose(t2, t)
+    assert np.all(perspective_reference(sq, np.zeros(nz)) == 0.0)  # no memory: nothing to shift
