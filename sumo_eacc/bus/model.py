@@ -57,15 +57,20 @@ class BusModel:
         Always a valid 0-based gear: if none is feasible at that load (far above the top gear's
         speed range), the highest gear whose speed range contains v, else the top gear.
         """
-        v = max(float(v_mps), 0.0)
-        g = self.gear_for(v, float(self.light_load_N(v)))
-        if g >= 0:
-            return g
-        for gi in reversed(range(self.params.n_gears)):
-            lo, hi = self.gear_speed_limits_mps(gi)
-            if lo <= v <= hi:
-                return gi
-        return self.params.n_gears - 1 if v > 0 else 0
+        return int(self.gears_for_speeds(np.array([v_mps], float))[0])
+
+    def gears_for_speeds(self, v_mps) -> np.ndarray:
+        """Vectorized :meth:`gear_for_speed` (one call per MPC step for the whole horizon)."""
+        v = np.maximum(np.asarray(v_mps, float), 0.0)
+        g = self.gears_for(v, self.light_load_N(v))
+        for i in np.flatnonzero(g < 0):
+            g[i] = self.params.n_gears - 1 if v[i] > 0 else 0
+            for gi in reversed(range(self.params.n_gears)):
+                lo, hi = self.gear_speed_limits_mps(gi)
+                if lo <= v[i] <= hi:
+                    g[i] = gi
+                    break
+        return g
 
     def summary(self) -> dict:
         e = self.engine

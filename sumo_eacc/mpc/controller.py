@@ -208,7 +208,7 @@ class MPCController:
         # backwards (else standing still needs traction, i.e. the engine on). Downhill forces
         # that would roll it forward stay and must be braked.
         resist_kN = np.where(prev_v[:-1] < STANDSTILL_MPS, np.minimum(resist_kN, 0.0), resist_kN)
-        gears = np.array([self.model.gear_for_speed(float(v)) for v in prev_v[:-1]])
+        gears = self.model.gears_for_speeds(prev_v[:-1])
         g = gear_arrays(self.model.gears, gears)
 
         stop, v_ref, mode = self._stop_target(obs, v_cap)

@@ -1147,10 +1147,11 @@ def _solve_native(red, binary_start, time_limit, rel_gap, settings, finish, dead
     warm start optimal. On a time limit the better of DAQP's incumbent (flag 5) and the warm
     start is returned with a proven gap against the root relaxation's bound.
 
-    ``costs`` (kept per problem by the ``Reducer``): recent cost of a cold QP solve and of
-    DAQP's setup, in s. DAQP's time limit excludes its setup, and the root bound after a
-    time-out is one more cold solve: both are reserved so that the whole call ends by
-    ``deadline``.
+    ``costs`` (a dict kept per problem by the ``Reducer``): running costs of a cold QP solve,
+    of DAQP's setup and of a node, in s (DAQP's time limit excludes its setup, and a time-out
+    needs the root bound, the all-on sequence and a polish QP: all reserved so that the whole
+    call ends by ``deadline``); also what carries over from step to step: the fixed-bits QP's
+    multipliers (``_fixed_solve``) and the perspective reference (``perspective_reference``).
     """
     daqp = _daqp()
     costs = {} if costs is None else costs

@@ -108,6 +108,7 @@ def test_gear_rule_finds_a_feasible_gear_wherever_one_exists(any_model):
 
 def test_gear_for_speed_is_valid_and_upshifts_monotonically(any_model):
     gears = [any_model.gear_for_speed(v) for v in np.linspace(0, 30, 301)]
+    assert list(any_model.gears_for_speeds(np.linspace(0, 30, 301))) == gears  # vectorized = scalar
     assert all(0 <= g < 4 for g in gears)
     assert gears == sorted(gears)
     assert gears[0] == 0 and gears[-1] == 3
