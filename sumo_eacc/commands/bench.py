@@ -118,28 +118,36 @@ def _machine() -> dict:
 
 
 class ExactValue:
-    """Exact objective of a given engine sequence on a controller's own problem (the paper's
-    MIQCQP for SCIP): the same CVXPY problem with the bits fixed by equality, solved by the
-    same solver, which then has no integrality tolerance to exploit. SCIP accepts bits within
-    1e-6 of 0/1 and small constraint violations (2e-5 .. 4e-5 seen here), which made its
-    "optimum" up to 1.6e-6 below the exact one; the reference is its engine sequence's exact
-    value."""
+    """Exact objective of a given engine sequence: the paper's MIQCQP with the bits fixed is a
+    convex QCQP, solved by CLARABEL (interior point, independent of the MIQP path and of SCIP).
 
-    def __init__(self, mpc_problem, solver: str):
+    Why not SCIP's own objective: SCIP accepts bits within 1e-6 of 0/1 and small constraint
+    violations (1e-5 seen here), which put its "optimum" up to 2e-6 below the exact one; and SCIP
+    re-solving with the bits fixed was off by 5.5e-6 on one corridor step (its fixed-bits plan
+    violating the limits by 1e-5). The reference is the engine sequence's exact value. Without
+    CLARABEL, the reference solver re-solves with the bits fixed (the earlier behaviour).
+    """
+
+    def __init__(self, controller, solver: str):
         import cvxpy as cp
 
-        self.mp = mpc_problem
-        self.solver = solver
-        self.bits = cp.Parameter(mpc_problem.shape.horizon)
-        prob = mpc_problem.problem
-        self.prob = cp.Problem(prob.objective, list(prob.constraints) + [mpc_problem.n == self.bits])
+        from ..mpc import solvers as S
+        from ..mpc.builder import ProblemShape
 
-    def __call__(self, bits) -> float | None:
-        """The value for the current parameter values of the controller's problem, or None."""
+        shape = controller.problem.shape
+        self.solver = "CLARABEL" if "CLARABEL" in S.installed("convex") else solver
+        integral = self.solver != "CLARABEL"
+        self.mp = controller.make_problem(ProblemShape(shape.horizon, True, "qcqp", integral=integral))
+        self.bits = cp.Parameter(shape.horizon)
+        self.prob = cp.Problem(self.mp.problem.objective, list(self.mp.problem.constraints) + [self.mp.n == self.bits])
+
+    def __call__(self, bits, instance) -> float | None:
+        """The value of ``bits`` for ``instance`` (None if the scoring solve fails)."""
         import warnings
 
         from ..mpc import solvers as S
 
+        self.mp.set(instance)
         self.bits.value = np.clip(np.round(np.asarray(bits, float)), 0.0, 1.0)
         try:
             with warnings.catch_warnings():
@@ -147,7 +155,12 @@ class ExactValue:
                 self.prob.solve(solver=self.solver, **S.solver_options(self.solver, None))
         except Exception:  # noqa: BLE001 - a failed scoring leaves the instance without reference
             return None
-        if S.group_of(self.prob.status) not in (S.OPTIMAL, S.INACCURATE) or self.prob.value is None:
+        group = S.group_of(self.prob.status)
+        if self.prob.value is None or group not in (S.OPTIMAL, S.INACCURATE):
+            return None
+        # engine-off steps pin P_ICE to 0 (no interior): CLARABEL may end at reduced accuracy;
+        # such a value counts only when its plan meets the constraints to 1e-5
+        if group == S.INACCURATE and not self.mp.max_violation() <= 1e-5:
             return None
         return float(self.prob.value)
 
@@ -211,7 +224,7 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
             continue
         scorer = None
         if name == reference and ctrl.problem.n is not None:
-            scorer = ExactValue(ctrl.problem, reference)
+            scorer = ExactValue(ctrl, reference)
         times[name], optimal[name] = [], 0
         for base, prev, res in steps:
             other = base.copy()
@@ -229,7 +242,7 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
             if r.usable:
                 ref_obj = r.objective
                 if scorer is not None and ctrl.problem.n.value is not None:
-                    ref_obj = scorer(ctrl.problem.n.value)
+                    ref_obj = scorer(ctrl.problem.n.value, base)
             if ref_obj is None:
                 no_reference += 1
             elif res.usable:
@@ -292,16 +305,22 @@ def main(args) -> int:
     config = {"steps": steps, "start_s": start, "horizons": horizons, "formulations": formulations,
               "solvers": args.solvers, "reference": reference, "time_limit_ms": tl if tl != AUTO else "auto",
               "reference_time_limit_ms": ref_tl}
-    results, all_gaps = [], []
+    results = []
+    gaps_by: dict[str, tuple[str, list[float]]] = {}  # formulation -> (reference, gaps)
+
+    def exactness(ref: str | None, gaps: list[float]) -> dict:
+        return {"max_rel_obj_gap": float(max(gaps)) if gaps else None,
+                "min_rel_obj_gap": float(min(gaps)) if gaps else None,
+                "instances": len(gaps), "reference": ref,
+                "definition": "(fast path - reference) / max(|reference|, 1) over the steps the fast path proved "
+                              "optimal; for the hmpc MIQCQP the reference is the exact value of the reference "
+                              "solver's engine sequence (bits fixed, re-solved)"}
 
     def document(done: bool) -> dict:
+        main_ref, main_gaps = gaps_by.get("hmpc", (reference, []))
         return {"results": results,
-                "exactness": {"max_rel_obj_gap": float(max(all_gaps)) if all_gaps else None,
-                              "min_rel_obj_gap": float(min(all_gaps)) if all_gaps else None,
-                              "instances": len(all_gaps), "reference": reference,
-                              "definition": "(fast path - reference) / max(|reference|, 1) over the steps the "
-                                            "fast path proved optimal; reference = the exact value of the "
-                                            "reference solver's engine sequence (bits fixed, re-solved)"},
+                "exactness": exactness(main_ref, main_gaps),
+                "exactness_by_formulation": {f: exactness(r, g) for f, (r, g) in gaps_by.items()},
                 "complete": done, "machine": _machine(), "steps": steps, "start_s": start, "config": config,
                 "versions": provenance.versions(),
                 "paper_ms": {"n8": 23, "n15": 71, "n25": 224, "machine": "MATLAB R2020a + Gurobi, i7-7500U"}}
@@ -323,7 +342,7 @@ def main(args) -> int:
         for n in horizons:
             rows, gaps = replay(observations, f, n, names, ref_f, tl, ref_tl)
             results += rows
-            all_gaps += gaps
+            gaps_by.setdefault(f, (ref_f, []))[1].extend(gaps)
             for r in rows:
                 print(f"{f:8s} N={n:2d} {r['solver']:9s} median {r['median_ms']:8.2f} ms  p95 {r['p95_ms']:8.2f}  "
                       f"p99 {r['p99_ms']:8.2f}  max {r['max_ms']:8.2f}  optimal {r['optimal_fraction']:.2f}",

@@ -44,6 +44,10 @@ class ProblemShape:
     horizon: int
     switching: bool
     power_form: str = "qcqp"
+    #: False: the engine bits are continuous in [0, 1] (the continuous relaxation). With the bits
+    #: then fixed by an equality it is a convex problem, solved to high accuracy by a conic
+    #: solver: the exact value of one engine sequence (the benchmark's reference scoring).
+    integral: bool = True
 
     def __post_init__(self):
         if self.power_form not in POWER_FORMS:
@@ -185,7 +189,7 @@ class MPCProblem:
 
         cost_terms = []
         if shape.switching:
-            n = cp.Variable(N, boolean=True, name="n")
+            n = cp.Variable(N, boolean=True, name="n") if shape.integral else cp.Variable(N, bounds=[0, 1], name="n")
             n_steps = cp.hstack([p["n_prev"], n[:-1]]) if N > 1 else cp.reshape(p["n_prev"], (1,), order="C")
             cost_terms.append(weights.switch * cp.sum_squares(n - n_steps))
         else:

@@ -124,12 +124,17 @@ class MPCController:
         self.solver, form = _resolve_solver(s)
         common = (self.const, s.weights, s.d_min_m, s.h_s_s, s.d_max_m, s.h_c_s, s.delta_ft_max_N / 1000.0,
                   s.stop_tolerance_m)
-        self.problem = MPCProblem(ProblemShape(s.horizon, self.switching, form), *common)
-        self.fallback_problem = MPCProblem(ProblemShape(s.horizon, False, "qcqp"), *common)
+        self._common = common
+        self.problem = self.make_problem(ProblemShape(s.horizon, self.switching, form))
+        self.fallback_problem = self.make_problem(ProblemShape(s.horizon, False, "qcqp"))
         self.fallback_solver = solvers.installed("convex")[0]
         if self.solver == "DAQP_BNB":
             self.problem.compiled()  # compile now, not inside the first real-time step
         self.reset()
+
+    def make_problem(self, shape: ProblemShape) -> MPCProblem:
+        """An ``MPCProblem`` of another shape with this controller's constants and weights."""
+        return MPCProblem(shape, *self._common)
 
     # ------------------------------------------------------------------------------------------
     def reset(self) -> None:

@@ -40,3 +40,31 @@ def test_rel_gap_is_signed_with_a_floor():
     assert rel_gap(101.0, 100.0) == pytest.approx(0.01)
     assert rel_gap(99.0, 100.0) == pytest.approx(-0.01)
     assert rel_gap(2e-8, 4e-8) == pytest.approx(-2e-8)  # near-zero objectives compare absolutely
+
+
+def test_baseline_replay_fast_path_equals_clarabel():
+    """The baseline's default (engine-on QP through DAQP_BNB) against CLARABEL on the paper's QCQP."""
+    obs = [observation(kind, seed=s) for s, kind in enumerate(("follow", "red", "green-wave", "free"))]
+    rows, gaps = replay(obs, "baseline", 8, ["DAQP_BNB", "CLARABEL"], "CLARABEL", AUTO)
+    by = {r["solver"]: r for r in rows}
+    assert by["DAQP_BNB"]["default_solver"] and by["DAQP_BNB"]["optimal_fraction"] == 1.0
+    assert len(gaps) == by["DAQP_BNB"]["exact_instances"] == 4
+    assert max(abs(g) for g in gaps) <= 1e-6
+
+
+@pytest.mark.parametrize("kind", ["follow", "red", "bus-stop"])
+def test_exact_value_scores_an_engine_sequence_independently(kind):
+    """CLARABEL on the fixed-bits QCQP gives the fast path's optimum for the fast path's bits."""
+    from sumo_eacc.commands.bench import ExactValue, rel_gap
+    from sumo_eacc.mpc.controller import MPCController
+    from sumo_eacc.mpc.settings import MPCSettings
+
+    c = MPCController(MPCSettings(formulation="hmpc", horizon=8))
+    inst, *_ = c.build_instance(observation(kind, seed=0))
+    plan, res = c.solve_instance(inst.copy(), None)
+    score = ExactValue(c, "SCIP")
+    assert score.solver == "CLARABEL" and score.mp.n is not None
+    value = score(plan.engine_on, inst)
+    assert value is not None and abs(rel_gap(res.objective, value)) <= 1e-6
+    worse = score(1.0 - plan.engine_on, inst)  # another sequence can only cost more
+    assert worse is None or worse >= value - 1e-6 * abs(value)
