@@ -119,13 +119,15 @@ def _machine() -> dict:
 
 class ExactValue:
     """Exact objective of a given engine sequence: the paper's MIQCQP with the bits fixed is a
-    convex QCQP, solved by CLARABEL (interior point, independent of the MIQP path and of SCIP).
+    convex QCQP, solved by CLARABEL (interior point, independent of the MIQP path and of SCIP);
+    where CLARABEL does not reach a checked optimum (engine-off steps pin P_ICE to 0: no
+    interior), the reference solver re-solves the MIQCQP with the bits fixed.
 
     Why not SCIP's own objective: SCIP accepts bits within 1e-6 of 0/1 and small constraint
     violations (1e-5 seen here), which put its "optimum" up to 2e-6 below the exact one; and SCIP
     re-solving with the bits fixed was off by 5.5e-6 on one corridor step (its fixed-bits plan
-    violating the limits by 1e-5). The reference is the engine sequence's exact value. Without
-    CLARABEL, the reference solver re-solves with the bits fixed (the earlier behaviour).
+    violating the limits by 1e-5). The reference is the engine sequence's exact value.
+    ``counts``: how many values came from each scorer.
     """
 
     def __init__(self, controller, solver: str):
@@ -135,34 +137,46 @@ class ExactValue:
         from ..mpc.builder import ProblemShape
 
         shape = controller.problem.shape
-        self.solver = "CLARABEL" if "CLARABEL" in S.installed("convex") else solver
-        integral = self.solver != "CLARABEL"
-        self.mp = controller.make_problem(ProblemShape(shape.horizon, True, "qcqp", integral=integral))
-        self.bits = cp.Parameter(shape.horizon)
-        self.prob = cp.Problem(self.mp.problem.objective, list(self.mp.problem.constraints) + [self.mp.n == self.bits])
+        self.scorers = []
+        names = (["CLARABEL"] if "CLARABEL" in S.installed("convex") else []) + [solver]
+        for name in names:
+            mp = controller.make_problem(ProblemShape(shape.horizon, True, "qcqp", integral=name != "CLARABEL"))
+            bits = cp.Parameter(shape.horizon)
+            prob = cp.Problem(mp.problem.objective, list(mp.problem.constraints) + [mp.n == bits])
+            self.scorers.append((name, mp, bits, prob))
+        self.counts = {name: 0 for name in names} | {"none": 0}
 
     def __call__(self, bits, instance) -> float | None:
-        """The value of ``bits`` for ``instance`` (None if the scoring solve fails)."""
+        """The value of ``bits`` for ``instance`` (None if every scoring solve fails)."""
+        for name, mp, param, prob in self.scorers:
+            value = self._score(name, mp, param, prob, bits, instance)
+            if value is not None:
+                self.counts[name] += 1
+                return value
+        self.counts["none"] += 1
+        return None
+
+    @staticmethod
+    def _score(name, mp, param, prob, bits, instance):
         import warnings
 
         from ..mpc import solvers as S
 
-        self.mp.set(instance)
-        self.bits.value = np.clip(np.round(np.asarray(bits, float)), 0.0, 1.0)
+        mp.set(instance)
+        param.value = np.clip(np.round(np.asarray(bits, float)), 0.0, 1.0)
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
-                self.prob.solve(solver=self.solver, **S.solver_options(self.solver, None))
-        except Exception:  # noqa: BLE001 - a failed scoring leaves the instance without reference
+                prob.solve(solver=name, **S.solver_options(name, None))
+        except Exception:  # noqa: BLE001 - a failed scoring leaves the instance to the next scorer
             return None
-        group = S.group_of(self.prob.status)
-        if self.prob.value is None or group not in (S.OPTIMAL, S.INACCURATE):
+        group = S.group_of(prob.status)
+        if prob.value is None or group not in (S.OPTIMAL, S.INACCURATE):
             return None
-        # engine-off steps pin P_ICE to 0 (no interior): CLARABEL may end at reduced accuracy;
-        # such a value counts only when its plan meets the constraints to 1e-5
-        if group == S.INACCURATE and not self.mp.max_violation() <= 1e-5:
+        # a reduced-accuracy value counts only when its plan meets the constraints to 1e-5
+        if group == S.INACCURATE and not mp.max_violation() <= 1e-5:
             return None
-        return float(self.prob.value)
+        return float(prob.value)
 
 
 def rel_gap(value: float, reference: float) -> float:
@@ -215,6 +229,7 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
             driver.f_applied_kN = float(plan.traction_kN[0])
     gaps, limited_gaps = [], []
     no_reference = 0
+    scored: dict[str, int] = {}
     for name in solvers_:
         if name == driver.solver:
             continue
@@ -248,6 +263,8 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
             elif res.usable:
                 gap = rel_gap(res.objective, ref_obj)
                 (gaps if res.group == S.OPTIMAL else limited_gaps).append(gap)
+        if scorer is not None:
+            scored = scorer.counts
     rows = []
     for name, ts in times.items():
         arr = np.asarray(ts)
@@ -264,7 +281,8 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
                        exact_instances=len(gaps), limited_steps=len(proven),
                        steps_without_reference=no_reference if reference in times else None,
                        max_proven_gap_limited=float(max(proven)) if proven else None,
-                       max_rel_obj_gap_limited=float(max(limited_gaps)) if limited_gaps else None)
+                       max_rel_obj_gap_limited=float(max(limited_gaps)) if limited_gaps else None,
+                       reference_scored_by=dict(scored) if scored else None)
         rows.append(row)
     return rows, gaps
 
@@ -314,7 +332,8 @@ def main(args) -> int:
                 "instances": len(gaps), "reference": ref,
                 "definition": "(fast path - reference) / max(|reference|, 1) over the steps the fast path proved "
                               "optimal; for the hmpc MIQCQP the reference is the exact value of the reference "
-                              "solver's engine sequence (bits fixed, re-solved)"}
+                              "solver's engine sequence (bits fixed: CLARABEL on the convex QCQP, else the "
+                              "reference solver re-solving; see reference_scored_by in the rows)"}
 
     def document(done: bool) -> dict:
         main_ref, main_gaps = gaps_by.get("hmpc", (reference, []))

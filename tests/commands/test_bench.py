@@ -63,8 +63,9 @@ def test_exact_value_scores_an_engine_sequence_independently(kind):
     inst, *_ = c.build_instance(observation(kind, seed=0))
     plan, res = c.solve_instance(inst.copy(), None)
     score = ExactValue(c, "SCIP")
-    assert score.solver == "CLARABEL" and score.mp.n is not None
+    assert [name for name, *_ in score.scorers] == ["CLARABEL", "SCIP"]
     value = score(plan.engine_on, inst)
     assert value is not None and abs(rel_gap(res.objective, value)) <= 1e-6
+    assert score.counts["CLARABEL"] + score.counts["SCIP"] == 1
     worse = score(1.0 - plan.engine_on, inst)  # another sequence can only cost more
     assert worse is None or worse >= value - 1e-6 * abs(value)

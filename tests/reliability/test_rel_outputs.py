@@ -100,9 +100,12 @@ def test_writers_complete_normally(tmp_path, name):
 
 def _sigint_run(out, wait_s: float = 8.0):
     # the real MPC (~5 steps per simulated second): still in the loop after wait_s on any machine
+    # SIGINT back to its default in the child: a test run started in the background (nohup, `&`)
+    # inherits SIGINT ignored, and Python then keeps ignoring it (Unix nohup semantics)
     p = subprocess.Popen([sys.executable, "-m", "sumo_eacc", "run", str(NETWORKS_DIR / "paper_corridor"),
                           "--controller", "hmpc", "--until", "3000", "--out", str(out), "--quiet"],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     time.sleep(wait_s)
     assert p.poll() is None, "the run ended before it could be interrupted"
     p.send_signal(signal.SIGINT)
