@@ -27,6 +27,8 @@ import numpy as np
 from ..errors import InputError
 
 HORIZONS = (8, 15, 25)
+#: Largest constraint violation of a reference plan whose value is used (scaled units).
+SCORE_VIOLATION_MAX = 1e-6
 
 
 def add_arguments(parser):
@@ -121,7 +123,8 @@ class ExactValue:
     """Exact objective of a given engine sequence: the paper's MIQCQP with the bits fixed is a
     convex QCQP, solved by CLARABEL (interior point, independent of the MIQP path and of SCIP);
     where CLARABEL does not reach a checked optimum (engine-off steps pin P_ICE to 0: no
-    interior), the reference solver re-solves the MIQCQP with the bits fixed.
+    interior), the reference solver re-solves the MIQCQP with the bits fixed. A value counts only
+    when its plan meets the constraints to ``SCORE_VIOLATION_MAX``; else the step has no reference.
 
     Why not SCIP's own objective: SCIP accepts bits within 1e-6 of 0/1 and small constraint
     violations (1e-5 seen here), which put its "optimum" up to 2e-6 below the exact one; and SCIP
@@ -173,8 +176,9 @@ class ExactValue:
         group = S.group_of(prob.status)
         if prob.value is None or group not in (S.OPTIMAL, S.INACCURATE):
             return None
-        # a reduced-accuracy value counts only when its plan meets the constraints to 1e-5
-        if group == S.INACCURATE and not mp.max_violation() <= 1e-5:
+        # a value counts only when its plan meets the constraints to 1e-6 (SCIP's fixed-bits
+        # re-solve that was 5.5e-6 low violated them by 1e-5)
+        if not mp.max_violation() <= SCORE_VIOLATION_MAX:
             return None
         return float(prob.value)
 
