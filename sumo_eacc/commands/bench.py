@@ -27,8 +27,9 @@ import numpy as np
 from ..errors import InputError
 
 HORIZONS = (8, 15, 25)
-#: Largest constraint violation of a reference plan whose value is used (scaled units).
-SCORE_VIOLATION_MAX = 1e-6
+#: Largest constraint violation (scaled units) of a reference plan whose value is used, per
+#: (scorer, status group); other scorers 1e-6.
+SCORE_VIOLATION_MAX = {("CLARABEL", "optimal"): 2e-3, ("CLARABEL", "inaccurate"): 1e-4, ("SCIP", None): 1e-6}
 
 
 def add_arguments(parser):
@@ -124,7 +125,7 @@ class ExactValue:
     convex QCQP, solved by CLARABEL (interior point, independent of the MIQP path and of SCIP);
     where CLARABEL does not reach a checked optimum (engine-off steps pin P_ICE to 0: no
     interior), the reference solver re-solves the MIQCQP with the bits fixed. A value counts only
-    when its plan meets the constraints to ``SCORE_VIOLATION_MAX``; else the step has no reference.
+    when its plan meets the constraints (``SCORE_VIOLATION_MAX``); else the step has no reference.
 
     Why not SCIP's own objective: SCIP accepts bits within 1e-6 of 0/1 and small constraint
     violations (1e-5 seen here), which put its "optimum" up to 2e-6 below the exact one; and SCIP
@@ -176,9 +177,13 @@ class ExactValue:
         group = S.group_of(prob.status)
         if prob.value is None or group not in (S.OPTIMAL, S.INACCURATE):
             return None
-        # a value counts only when its plan meets the constraints to 1e-6 (SCIP's fixed-bits
-        # re-solve that was 5.5e-6 low violated them by 1e-5)
-        if not mp.max_violation() <= SCORE_VIOLATION_MAX:
+        # a value counts only when its plan meets the constraints: SCIP's to 1e-6 (its
+        # fixed-bits re-solve that was 5.5e-6 low violated them by 1e-5); CLARABEL's interior
+        # point to the project's feasibility tolerance (optimal) or 1e-4 (reduced accuracy) —
+        # measured on 60 corridor steps at N = 25: its values agree with the exact QP path to
+        # 3e-8 even where its plan is 4e-4 off a row
+        limit = SCORE_VIOLATION_MAX.get((name, group), SCORE_VIOLATION_MAX.get((name, None), 1e-6))
+        if not mp.max_violation() <= limit:
             return None
         return float(prob.value)
 
