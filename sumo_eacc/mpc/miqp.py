@@ -671,7 +671,7 @@ class Reducer:
         t0 = np.zeros(n)
         # T depends on the equality matrix only, H also on P: in closed loop both repeat for
         # many steps (they change with the predicted gears), so they are kept while unchanged
-        a_key = A.data.tobytes()
+        a_key = (A.indptr.tobytes(), A.indices.tobytes(), A.data.tobytes())
         cache = self._T_cache if self._T_cache is not None and self._T_cache[0] == a_key else None
         if B.size:
             if cache is not None:
@@ -706,7 +706,7 @@ class Reducer:
         tm.append(time.perf_counter())
         # objective over y
         P = qp.P.tocsr()
-        p_key = P.data.tobytes()
+        p_key = (P.indptr.tobytes(), P.indices.tobytes(), P.data.tobytes())
         if cache is not None and cache[3] == p_key:
             H = cache[4]
         else:
