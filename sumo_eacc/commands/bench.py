@@ -238,7 +238,7 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
             driver.f_applied_kN = float(plan.traction_kN[0])
     gaps, limited_gaps = [], []
     no_reference = 0
-    scored: dict[str, int] = {}
+    ref_scorer = None
     for name in solvers_:
         if name == driver.solver:
             continue
@@ -248,7 +248,7 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
             continue
         scorer = None
         if name == reference and ctrl.problem.n is not None:
-            scorer = ExactValue(ctrl, reference)
+            scorer = ref_scorer = ExactValue(ctrl, reference)
         times[name], optimal[name] = [], 0
         for base, prev, res in steps:
             other = base.copy()
@@ -272,8 +272,6 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
             elif res.usable:
                 gap = rel_gap(res.objective, ref_obj)
                 (gaps if res.group == S.OPTIMAL else limited_gaps).append(gap)
-        if scorer is not None:
-            scored = scorer.counts
     rows = []
     for name, ts in times.items():
         arr = np.asarray(ts)
@@ -291,7 +289,7 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
                        steps_without_reference=no_reference if reference in times else None,
                        max_proven_gap_limited=float(max(proven)) if proven else None,
                        max_rel_obj_gap_limited=float(max(limited_gaps)) if limited_gaps else None,
-                       reference_scored_by=dict(scored) if scored else None)
+                       reference_scored_by=dict(ref_scorer.counts) if ref_scorer is not None else None)
         rows.append(row)
     return rows, gaps
 
@@ -365,7 +363,7 @@ def main(args) -> int:
                 names.append("DAQP")
         # the baseline (convex): CLARABEL's interior point on the paper's QCQP is the reference
         ref_f = reference if f == "hmpc" else (args.reference or "CLARABEL")
-        if ref_f is not None and ref_f not in names:
+        if ref_f not in names:
             names.append(ref_f)
         for n in horizons:
             rows, gaps = replay(observations, f, n, names, ref_f, tl, ref_tl)

@@ -84,7 +84,7 @@ def _resolve_solver(settings: MPCSettings) -> tuple[str, str]:
             return solvers.installed("miqcqp")[0], "qcqp"
         # the engine-on QP through the same compiled path (no bits: one DAQP solve per cut
         # round); measured on the recorded corridor steps equal to CLARABEL's QCQP optimum
-        # (sumo-eacc bench) at a tenth of the time
+        # (sumo-eacc bench: |gap| <= 9.4e-7) at 1.3-2.2x its speed
         if "DAQP_BNB" in solvers.installed("miqp"):
             return "DAQP_BNB", "qp"
         return "CLARABEL", "qcqp"
@@ -122,9 +122,8 @@ class MPCController:
             accel_max_mps2=s.max_accel_mps2,
             stop_chords=stop_chords(s.comfort_decel_mps2, max(s.max_speed_mps, 1.0) * 1.25))
         self.solver, form = _resolve_solver(s)
-        common = (self.const, s.weights, s.d_min_m, s.h_s_s, s.d_max_m, s.h_c_s, s.delta_ft_max_N / 1000.0,
-                  s.stop_tolerance_m)
-        self._common = common
+        self._common = (self.const, s.weights, s.d_min_m, s.h_s_s, s.d_max_m, s.h_c_s, s.delta_ft_max_N / 1000.0,
+                        s.stop_tolerance_m)
         self.problem = self.make_problem(ProblemShape(s.horizon, self.switching, form))
         self.fallback_problem = self.make_problem(ProblemShape(s.horizon, False, "qcqp"))
         self.fallback_solver = solvers.installed("convex")[0]

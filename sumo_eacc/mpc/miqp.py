@@ -387,24 +387,33 @@ class _PerspectiveStructure:
         return sel, onoff[sel], lo[sel], hi[sel], diag[sel]
 
 
+def _squares_over_z(idx, bidx, qp, T, t0, kp, posz, bin_pos_y, t0_tol, keep):
+    """Rows a_i over z of the squares' x_i = a_i'z and their bits' positions in z: (A, bz, sel)
+    for the squares in ``keep`` whose x_i has no constant (|t0| <= ``t0_tol``) and no dropped
+    slack in its expression; None if none qualifies."""
+    ybin = -np.ones(qp.n, int)
+    ybin[qp.bin_idx] = bin_pos_y
+    Ti = T[idx]
+    rowof = np.repeat(np.arange(idx.size), np.diff(Ti.indptr))
+    dropped = np.bincount(rowof, weights=(posz[Ti.indices] < 0).astype(float), minlength=idx.size)
+    sel = np.flatnonzero(keep & (np.abs(t0[idx]) <= t0_tol) & (dropped == 0))
+    if sel.size == 0:
+        return None
+    return T[idx[sel]][:, kp].toarray(), posz[ybin[bidx[sel]]], sel
+
+
 def _semicontinuous_squares(terms, qp, T, t0, kp, posz, bin_pos_y):
     """The squares 1/2 p_i x_i^2 with x_i = a_i'z (no constant, no dropped slack) and x_i = 0
     whenever its bit is 0: (rows a_i over z, the bits' positions in z, p_i, lo_i, hi_i), or None.
     Negligible squares (< 1e-3 of the largest over their range) are left out."""
     idx, bidx, lo, hi, pii = terms
-    ybin = -np.ones(qp.n, int)
-    ybin[qp.bin_idx] = bin_pos_y
-    Ti = T[idx]
-    zneg = (posz[Ti.indices] < 0).astype(float)
-    rowof = np.repeat(np.arange(idx.size), np.diff(Ti.indptr))
-    good = (np.abs(t0[idx]) <= 1e-12 * (1 + np.abs(hi))) & (
-        np.bincount(rowof, weights=zneg, minlength=idx.size) == 0)
     mag = 0.5 * pii * np.maximum(lo ** 2, hi ** 2)
-    good &= mag > 1e-3 * max(1e-300, mag.max())
-    sel = np.flatnonzero(good)
-    if sel.size == 0:
+    rows = _squares_over_z(idx, bidx, qp, T, t0, kp, posz, bin_pos_y, 1e-12 * (1 + np.abs(hi)),
+                           mag > 1e-3 * max(1e-300, mag.max()))
+    if rows is None:
         return None
-    return (T[idx[sel]][:, kp].toarray(), posz[ybin[bidx[sel]]], pii[sel], lo[sel], hi[sel])
+    A, bz, sel = rows
+    return A, bz, pii[sel], lo[sel], hi[sel]
 
 
 def _onoff_rows(sq, qp, T, t0, kp, posz, bin_pos_y, scale):
@@ -413,16 +422,11 @@ def _onoff_rows(sq, qp, T, t0, kp, posz, bin_pos_y, scale):
     if sq is None:
         return None
     idx, bidx, pii = sq
-    ybin = -np.ones(qp.n, int)
-    ybin[qp.bin_idx] = bin_pos_y
-    Ti = T[idx]
-    rowof = np.repeat(np.arange(idx.size), np.diff(Ti.indptr))
-    dropped = np.bincount(rowof, weights=(posz[Ti.indices] < 0).astype(float), minlength=idx.size)
-    good = (np.abs(t0[idx]) <= 1e-12 * max(1.0, scale)) & (dropped == 0) & (pii > 0)
-    sel = np.flatnonzero(good)
-    if sel.size == 0:
+    rows = _squares_over_z(idx, bidx, qp, T, t0, kp, posz, bin_pos_y, 1e-12 * max(1.0, scale), pii > 0)
+    if rows is None:
         return None
-    return T[idx[sel]][:, kp].toarray(), posz[ybin[bidx[sel]]], pii[sel]
+    A, bz, sel = rows
+    return A, bz, pii[sel]
 
 
 def perspective_reference(squares, z, memory=None, tol=1e-9):
@@ -712,8 +716,7 @@ class Reducer:
         else:
             H = (T.T @ (P @ T)).toarray()
             H = 0.5 * (H + H.T)
-        self._T_cache = (a_key, lu, T, p_key, H)
-        H = H.copy()
+        self._T_cache = (a_key, lu, T, p_key, H)  # H is only read below (H[ix_] copies)
         Pt0 = P @ t0
         f = np.asarray(T.T @ (Pt0 + qp.q)).ravel()
         c = float(0.5 * t0 @ Pt0 + qp.q @ t0 + qp.offset)
@@ -1218,13 +1221,15 @@ def _solve_native(red, binary_start, time_limit, rel_gap, settings, finish, dead
             v = red.value(z_bb)
             if v < best_val:
                 best, best_src, best_val = z_bb, "bnb", v
-        if nb and label != "all_on":
+        if nb and not (binary_start is not None and np.all(np.round(binary_start) == 1)):
             # the all-on sequence allows everything an off bit allows: a time-limited step is
-            # never worse than driving with the engine on (a stale warm start can be far worse)
+            # never worse than driving with the engine on (a stale warm start can be far worse);
+            # not re-solved when it was the warm start
             z_on = _fixed_solve(red, np.ones(nb))
             solves += 1
-            if z_on is not None and red.value(z_on) < best_val:
-                best, best_src, best_val = z_on, "all_on", red.value(z_on)
+            v_on = red.value(z_on) if z_on is not None else np.inf
+            if v_on < best_val:
+                best, best_src, best_val = z_on, "all_on", v_on
         t_cold = time.perf_counter()
         bound = _root_bound(red)
         _remember(costs, "cold_qp", time.perf_counter() - t_cold)
