@@ -185,7 +185,8 @@ class MPCProblem:
         for d_from, v_from, slope in const.stop_chords:           # can still stop at the line
             cons.append(v[N] <= v_from + slope * (s[N] - d_from))
         f_steps = cp.hstack([p["f_prev"], F[:-1]]) if N > 1 else cp.reshape(p["f_prev"], (1,), order="C")
-        cons += [cp.abs(F - f_steps) <= delta_ft_max_kN + e2]
+        # |F_k − F_{k−1}| ≤ ΔF + e2 as two rows (cp.abs would add an auxiliary variable per step)
+        cons += [F - f_steps <= delta_ft_max_kN + e2, f_steps - F <= delta_ft_max_kN + e2]
 
         cost_terms = []
         if shape.switching:
