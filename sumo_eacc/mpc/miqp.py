@@ -323,12 +323,16 @@ class _PerspectiveStructure:
         """(indices, bits, P_ii) of the squares 1/2 P_ii x_i^2 with x_i = 0 whenever its bit is
         0 (as ``terms``, cached per ``signature``; ranges are not needed here), or None."""
         sig = self.signature(qp)
-        if getattr(self, "_sig", None) != sig:
+        seen = self.__dict__.setdefault("_onoff_by_sig", {})
+        if sig not in seen:  # closed loop revisits a few dozen signatures: keep them all
+            if len(seen) >= 512:
+                seen.clear()
             t = self.terms(qp)
-            self._sig, self._onoff = sig, (None if t is None else (t[0], t[1]))
-        if self._onoff is None:
+            seen[sig] = None if t is None else (t[0], t[1])
+        onoff = seen[sig]
+        if onoff is None:
             return None
-        idx, bidx = self._onoff
+        idx, bidx = onoff
         return idx, bidx, qp.P.diagonal()[idx]
 
     def terms(self, qp: QPData, tol=1e-12):
@@ -414,19 +418,6 @@ def _semicontinuous_squares(terms, qp, T, t0, kp, posz, bin_pos_y):
         return None
     A, bz, sel = rows
     return A, bz, pii[sel], lo[sel], hi[sel]
-
-
-def _onoff_rows(sq, qp, T, t0, kp, posz, bin_pos_y, scale):
-    """``onoff_squares`` over z: (rows a_i, bit positions, P_ii) for ``perspective_shift``;
-    squares whose x_i has a constant or a dropped slack in its expression are left out."""
-    if sq is None:
-        return None
-    idx, bidx, pii = sq
-    rows = _squares_over_z(idx, bidx, qp, T, t0, kp, posz, bin_pos_y, 1e-12 * max(1.0, scale), pii > 0)
-    if rows is None:
-        return None
-    A, bz, sel = rows
-    return A, bz, pii[sel]
 
 
 def perspective_reference(squares, z, memory=None, tol=1e-9):
@@ -716,6 +707,8 @@ class Reducer:
         else:
             H = (T.T @ (P @ T)).toarray()
             H = 0.5 * (H + H.T)
+        if cache is None:
+            self._T_version = getattr(self, "_T_version", 0) + 1
         self._T_cache = (a_key, lu, T, p_key, H)  # H is only read below (H[ix_] copies)
         Pt0 = P @ t0
         f = np.asarray(T.T @ (Pt0 + qp.q)).ravel()
@@ -840,8 +833,7 @@ class Reducer:
                 self._persp = _PerspectiveStructure(qp)
                 self._persp_key = pkey2
             if self._persp.ok and not relax:
-                squares = _onoff_rows(self._persp.onoff_squares(qp), qp, T, t0, kp, posz,
-                                      self.bin_pos_y_of(qp), scale)
+                squares = self._onoff_rows_cached(qp, T, t0, kp, posz, scale)
             terms = self._persp.terms(qp) if (self._persp.ok and relax) else None
             if terms is not None:
                 HR, fR, AR, guR, glR, lbR, ubR, flatR, n_persp = _perspective_relaxation(
@@ -870,6 +862,27 @@ class Reducer:
                        infeasible=infeasible, rel=rel, squares=squares,
                        reg=dict(rho=rho, delta=delta, n_flat=int(flatz.sum()), n_dropped=len(fill),
                                 n_pairs=n_pairs, n_persp=n_persp))
+
+    def _onoff_rows_cached(self, qp, T, t0, kp, posz, scale):
+        """``_onoff_rows`` for this step; its rows over z are kept while T (same basis values),
+        the kept variables, the on/off squares and the zero pattern of their constants repeat
+        (only P_ii is read anew): in closed loop that is most steps."""
+        sq = self._persp.onoff_squares(qp)
+        if sq is None:
+            return None
+        idx, bidx, pii = sq
+        key = (self._T_version, kp.tobytes(), idx.tobytes(), bidx.tobytes(),
+               (np.abs(t0[idx]) <= 1e-12 * max(1.0, scale)).tobytes(), (pii > 0).tobytes())
+        hit = getattr(self, "_sq_cache", None)
+        if hit is None or hit[0] != key:
+            rows = _squares_over_z(idx, bidx, qp, T, t0, kp, posz, self.bin_pos_y_of(qp),
+                                   1e-12 * max(1.0, scale), pii > 0)
+            hit = self._sq_cache = (key, rows)
+        rows = hit[1]
+        if rows is None:
+            return None
+        A, bz, sel = rows
+        return A, bz, pii[sel]
 
     def bin_pos_y_of(self, qp):
         return self.bin_pos_y
