@@ -26,6 +26,12 @@ from .params import BusParams
 
 COEF_NAMES = ("x00", "x10", "x01", "x20", "x02", "x11")
 
+#: Strict-convexity margin of the fit: Hessian ⪰ margin·I in the normalized fit variables
+#: (v/v_s, F/F_s, P/P_s, all O(1)). Without it three of the four gears land on the PSD
+#: boundary (rank-one Hessian, γ² ≈ 1e-7 kW/kN²): the MPC's QP then has a direction with
+#: curvature ~1e-9 of the largest (condition ~2e9) and DAQP's branch & bound nodes cost ~25 %
+#: more. The margin raises each fit's RMSE by at most 0.02 kW (0.12 %; docs/deviations.md).
+HESSIAN_MARGIN = 1e-3
 #: fitting grid resolution
 GRID_DV_MPS = 0.25
 GRID_N_FORCE = 81
@@ -111,8 +117,8 @@ def fit_gear(v_mps: np.ndarray, force_kN: np.ndarray, power_kW: np.ndarray, p_ca
     """Least-squares convex quadratic; returns the coefficient dict. Solved in CVXPY (CLARABEL).
 
     Solved in normalized variables (v/v_s, F/F_s, P/P_s, all O(1)) for conditioning; a diagonal
-    rescaling keeps the Hessian PSD. [[a, c/2], [c/2, b]] ⪰ 0 is written as the equivalent
-    second-order cone ||(c, a − b)|| ≤ a + b.
+    rescaling keeps the Hessian PSD. [[a, c/2], [c/2, b]] ⪰ μ I is written as the equivalent
+    second-order cone ||(c, a − b)|| ≤ a + b − 2μ (μ = ``HESSIAN_MARGIN``).
     """
     import cvxpy as cp
 
@@ -123,7 +129,8 @@ def fit_gear(v_mps: np.ndarray, force_kN: np.ndarray, power_kW: np.ndarray, p_ca
     vn, fn, bn = v / vs, f / fs, b / ps
     A = np.column_stack([np.ones_like(vn), vn, fn, vn * vn, fn * fn, vn * fn])
     y = cp.Variable(6)
-    cons = [cp.SOC(y[3] + y[4], cp.hstack([y[5], y[3] - y[4]]))]
+    # [[a - μ, c/2], [c/2, b - μ]] ⪰ 0 ⇔ ||(c, a − b)|| ≤ a + b − 2μ (μ = HESSIAN_MARGIN)
+    cons = [cp.SOC(y[3] + y[4] - 2 * HESSIAN_MARGIN, cp.hstack([y[5], y[3] - y[4]]))]
     for ve in v_ends:
         u = ve / vs
         cons.append(y[0] + y[1] * u + y[3] * u * u <= p_cap_kW / ps)
