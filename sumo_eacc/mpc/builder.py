@@ -118,6 +118,9 @@ class Instance:
     cut_c0: np.ndarray | None = None
     cut_cv: np.ndarray | None = None
     cut_cf: np.ndarray | None = None
+    #: 0-based gear predicted for each step (the rule at the previous plan's speeds; step 0 is
+    #: the gear at the measured speed). Informational: the coefficients above already follow it.
+    gear_index: np.ndarray | None = None
 
     def copy(self) -> "Instance":
         return Instance(**{k: (v.copy() if isinstance(v, np.ndarray) else v) for k, v in self.__dict__.items()})

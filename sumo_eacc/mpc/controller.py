@@ -241,7 +241,8 @@ class MPCController:
             vp_mps=vp, v_min_mps=np.zeros(N), v_max_mps=np.maximum(limits, 0.1),
             v_ref_mps=np.full(N, min(v_ref, v_cap)), resist_kN=resist_kN,
             x00=g["x00"], x10=g["x10"], x01=g["x01"], alpha=g["alpha"], beta=g["beta"], gamma=g["gamma"],
-            ft_max_kN=g["ft_max_kN"], p_max_kW=g["p_max_kW"], w_gap=w_gap, w_stop=w_stop, w_ref=w_ref)
+            ft_max_kN=g["ft_max_kN"], p_max_kW=g["p_max_kW"], w_gap=w_gap, w_stop=w_stop, w_ref=w_ref,
+            gear_index=gears)
         if self.problem.shape.power_form == "qp":
             self._seed_cuts(inst, prev_v, g)
         return inst, mode, stop, float(min(v_ref, v_cap))
@@ -349,7 +350,7 @@ class MPCController:
         engine_on = bool(plan.engine_on[0] > 0.5)
         self.n_applied = 1.0 if engine_on else 0.0
         self.f_applied_kN = float(plan.traction_kN[0])
-        gear = int(self.model.gear_for_speed(float(obs.speed_mps))) + 1
+        gear = int(inst.gear_index[0]) + 1  # the rule's gear at the measured speed (prev_v[0] = v0)
         solve_ms = (time.perf_counter() - t0) * 1000.0
         return Command(
             speed_mps=v1, accel_mps2=(v1 - obs.speed_mps) / s.dt_s, traction_N=1000.0 * float(plan.traction_kN[0]),
