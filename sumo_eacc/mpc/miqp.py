@@ -258,7 +258,15 @@ def _regularize(H, f, bpz, flat, rho, delta, scale):
     return H, f, 0.5 * float(w @ w)
 
 
+def _median(a):
+    """np.median of a 1-D array (same value, a tenth of its overhead on ~100 entries)."""
+    b = np.sort(a)
+    k = b.size // 2
+    return float(b[k]) if b.size % 2 else float(0.5 * (b[k - 1] + b[k]))
+
+
 def _pattern_hash(*mats):
+    mats = [m if hasattr(m, "indptr") else sp.csr_matrix(m) for m in mats]
     return tuple((m.shape, hash(m.indptr.tobytes()), hash(m.indices.tobytes())) for m in mats)
 
 
@@ -306,6 +314,7 @@ class _PerspectiveStructure:
                     break
         self.D = D
         self.aux = aux
+        self.aux_rows = np.array([r for _, r in aux], int)
         self.ok = True
 
     def signature(self, qp: QPData, tol=1e-12) -> bytes:
@@ -314,7 +323,7 @@ class _PerspectiveStructure:
         G = qp.G.tocsr()
         h = qp.h[self.rows]
         gj, gb = G.data[self.pj], G.data[self.pb]
-        aux_r = np.array([r for _, r in self.aux], int)
+        aux_r = self.aux_rows
         masks = [np.abs(h) <= tol, gj > 0, gj < 0, gb * gj <= 0, qp.lb >= 0, np.isfinite(qp.lb),
                  np.isfinite(qp.ub), np.abs(qp.beq[aux_r]) <= tol, qp.P.diagonal()[self.D] > 0]
         return np.packbits(np.concatenate(masks)).tobytes()
@@ -700,8 +709,8 @@ class Reducer:
             lu, T = None, sp.identity(n, format="csr")
         tm.append(time.perf_counter())
         # objective over y
-        P = qp.P.tocsr()
-        p_key = (P.indptr.tobytes(), P.indices.tobytes(), P.data.tobytes())
+        P = qp.P if sp.issparse(qp.P) and qp.P.format in ("csr", "csc") else sp.csr_matrix(qp.P)
+        p_key = (P.format, P.indptr.tobytes(), P.indices.tobytes(), P.data.tobytes())
         if cache is not None and cache[3] == p_key:
             H = cache[4]
         else:
@@ -756,7 +765,7 @@ class Reducer:
         ubY[bp] = np.minimum(ubY[bp], 1.0)
         d = np.diag(H).copy()
         pos_d = d[d > 1e-12]
-        scale = float(np.median(pos_d)) if pos_d.size else 1.0
+        scale = _median(pos_d) if pos_d.size else 1.0
         isb = np.zeros(ny, bool)
         isb[bp] = True
         flat = (~isb) & (d <= 1e-10 * scale)
@@ -778,8 +787,9 @@ class Reducer:
         keep = np.ones(ny, bool)
         keep[drop_cols] = False
         fill = []
+        GAd = GA.toarray()
         if drop_cols.size:
-            R = GA[drop_rows_idx].toarray()
+            R = GAd[drop_rows_idx]
             for j, (lo_i, hi_i) in zip(drop_cols, col_rows):
                 ridx = drop_rows_idx[lo_i:hi_i]
                 fill.append((j, R[lo_i:hi_i], gl[ridx].copy(), gu[ridx].copy(), lbY[j]))
@@ -801,7 +811,7 @@ class Reducer:
             np.maximum.at(lbK, col, np.maximum(np.where(a > 0, lo_, u), -INF))
         rk = (rnnz >= 2) & ~drop_rows
         kp = np.flatnonzero(keep)
-        GAk = GA[np.flatnonzero(rk)][:, kp].toarray()
+        GAk = GAd[np.ix_(np.flatnonzero(rk), kp)]
         gu, gl = gu[rk], gl[rk]
         lbK, ubK = lbK[kp], ubK[kp]
         nrm = np.abs(GAk).max(axis=1) if GAk.size else np.ones(GAk.shape[0])
@@ -828,7 +838,8 @@ class Reducer:
         n_persp = n_pairs = 0
         terms = squares = None
         if self.perspective and bpz.size:
-            pkey2 = (_pattern_hash(qp.P.tocsr(), qp.G.tocsr(), qp.Aeq.tocsr()), tuple(qp.bin_idx.tolist()))
+            pkey2 = (_pattern_hash(qp.P, qp.G, qp.Aeq), qp.P.format, qp.G.format, qp.Aeq.format,
+                     qp.bin_idx.tobytes())
             if getattr(self, "_persp_key", None) != pkey2:
                 self._persp = _PerspectiveStructure(qp)
                 self._persp_key = pkey2
