@@ -19,6 +19,8 @@ from .resistance import AeroLinearization, aero_force_N, aero_linearization, rol
 
 #: "light load" of gear_for_speed: flat-road resistance at v plus this gentle acceleration
 LIGHT_LOAD_ACCEL_MPS2 = 0.2
+#: scan step of the light-load gear table (a change closer than this to another is missed)
+GEAR_TABLE_STEP_MPS = 0.01
 
 
 @dataclass(eq=False)
@@ -60,8 +62,59 @@ class BusModel:
         return int(self.gears_for_speeds(np.array([v_mps], float))[0])
 
     def gears_for_speeds(self, v_mps) -> np.ndarray:
-        """Vectorized :meth:`gear_for_speed` (one call per MPC step for the whole horizon)."""
+        """Vectorized :meth:`gear_for_speed` (one call per MPC step for the whole horizon).
+
+        Looked up in a table of the rule's gear changes (``_speed_gear_table``); speeds within
+        one scan step of a change, or outside the table, are evaluated by the rule itself."""
         v = np.maximum(np.asarray(v_mps, float), 0.0)
+        table = self._speed_gear_table()
+        if table is not None:
+            edges, gears, v_top, tol = table
+            i = np.searchsorted(edges, v)
+            near = np.zeros(v.shape, bool)
+            if edges.size:
+                near = (np.abs(v - edges[np.clip(i - 1, 0, edges.size - 1)]) <= tol) | (
+                    np.abs(v - edges[np.clip(i, 0, edges.size - 1)]) <= tol)
+            direct = near | (v > v_top)
+            g = gears[i].astype(int)
+            if direct.any():
+                g[direct] = self._gears_by_rule(v[direct])
+            return g
+        return self._gears_by_rule(v)
+
+    def _speed_gear_table(self):
+        """(change speeds, gear on each interval, top speed, tolerance) of the light-load gear
+        rule, scanned every ``GEAR_TABLE_STEP_MPS`` up to the top gear's speed limit and each
+        change located by bisection to 1e-9 m/s; None if the scan finds none (then every call
+        evaluates the rule)."""
+        if "_gear_table" in self.__dict__:
+            return self._gear_table
+        table = None
+        try:
+            v_top = float(self.gear_speed_limits_mps(self.params.n_gears - 1)[1])
+            grid = np.arange(0.0, v_top + GEAR_TABLE_STEP_MPS, GEAR_TABLE_STEP_MPS)
+            gg = self._gears_by_rule(grid)
+            edges = []
+            for k in np.flatnonzero(np.diff(gg) != 0):
+                lo, hi = grid[k], grid[k + 1]
+                g_lo = gg[k]
+                while hi - lo > 1e-9:
+                    mid = 0.5 * (lo + hi)
+                    if self._gears_by_rule(np.array([mid]))[0] == g_lo:
+                        lo = mid
+                    else:
+                        hi = mid
+                edges.append(hi)
+            gears = np.concatenate([[gg[0]], gg[1:][np.diff(gg) != 0]])
+            if edges and np.isfinite(v_top):
+                table = (np.array(edges), gears, float(grid[-1]), 2e-9)
+        except (ValueError, FloatingPointError):  # pragma: no cover - odd maps: use the rule
+            table = None
+        self._gear_table = table
+        return table
+
+    def _gears_by_rule(self, v: np.ndarray) -> np.ndarray:
+        """The light-load gear rule itself (see :meth:`gear_for_speed`)."""
         g = self.gears_for(v, self.light_load_N(v))
         for i in np.flatnonzero(g < 0):
             g[i] = self.params.n_gears - 1 if v[i] > 0 else 0

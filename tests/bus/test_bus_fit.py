@@ -122,3 +122,14 @@ def test_launch_speed(any_model):
     v0 = any_model.launch_speed_mps
     assert v0 == pytest.approx(p.idle_speed_rad_s * p.wheel_radius_m / (3.43 * 5.34), rel=1e-4)
     assert any_model.gear_for(0.5 * v0, 10_000) == 0
+
+
+def test_gear_table_matches_the_rule(any_model):
+    """The tabulated light-load gear (change speeds by bisection) equals the rule itself."""
+    rng = np.random.default_rng(3)
+    table = any_model._speed_gear_table()
+    assert table is not None and table[0].size >= 1  # a 4-speed bus changes gear
+    edges = table[0]
+    v = np.concatenate([rng.uniform(0.0, 35.0, 4000), edges, edges - 1e-6, edges + 1e-6,
+                        edges - 3e-9, edges + 3e-9, [0.0, 1e-12]])
+    assert np.array_equal(any_model.gears_for_speeds(v), any_model._gears_by_rule(np.maximum(v, 0.0)))
