@@ -41,6 +41,8 @@ BUS_STOP_END_MARGIN_M = 1.0
 #: limit is set: on expiry it returns its best plan with the proven gap. The rest of the
 #: 200 ms step covers the root bound, polishing and unpacking (measured ≤ 15 ms at N = 25).
 REALTIME_BUDGET_FRACTION = 0.85
+#: A cut of f_app ≤ P_max is seeded where f_app at the seed point is above (1 − this)·P_max.
+CUT_SEED_MARGIN = 0.25
 #: ``solve_instance``'s default: the configured limit, else the real-time budget.
 AUTO = "auto"
 
@@ -248,18 +250,28 @@ class MPCController:
         return inst, mode, stop, float(min(v_ref, v_cap))
 
     def _seed_cuts(self, inst: Instance, prev_v: np.ndarray, g: dict) -> None:
-        """Cut pool for f_app ≤ P_max: tangents at the previous plan and at full traction."""
+        """Cut pool for f_app ≤ P_max: tangents at the previous plan and at full traction, at
+        the horizon steps where the limit can bind, i.e. where f_app at that point is within
+        ``CUT_SEED_MARGIN`` of P_max. Elsewhere the slot holds the null cut −n ≤ 0, which the
+        reduction turns into a bound (no row for DAQP): f_app(v, 0) ≤ P_max holds by the fit,
+        and f_app is convex in F, so below full traction the limit is far. A plan that still
+        exceeds P_max gets the tangent at its point in the cut rounds of ``solve_instance``.
+        (On the paper corridor the limit never binds: the seeded rows were 12 % of DAQP's.)"""
         N = self.horizon
-        c0 = np.zeros((N, CUTS_PER_STEP)); cv = np.zeros_like(c0); cf = np.zeros_like(c0)
+        c0 = -np.ones((N, CUTS_PER_STEP)); cv = np.zeros_like(c0); cf = np.zeros_like(c0)
         prev_f = np.zeros(N)
         if self.prev_plan is not None:
             tail = self.prev_plan.traction_kN[self.plan_age + 1:]
             prev_f[: len(tail)] = tail[:N]
-        for k in range(N):
-            row = {key: g[key][k] for key in ("x00", "x10", "x01", "alpha", "beta", "gamma")}
-            row["p_max_kW"] = g["p_max_kW"][k]
-            for j, (vv, ff) in enumerate(((prev_v[k], prev_f[k]), (prev_v[k], g["ft_max_kN"][k]))):
-                c0[k, j], cv[k, j], cf[k, j] = tangent_cut(row, float(vv), float(ff))
+        v = np.maximum(prev_v[:N], 0.0)
+        pts = ((v, prev_f), (v, g["ft_max_kN"]))
+        for j, (vv, ff) in enumerate(pts):
+            lin = g["alpha"] * vv + g["beta"] * ff
+            val = g["x00"] + g["x10"] * vv + g["x01"] * ff + lin ** 2 + (g["gamma"] * ff) ** 2
+            for k in np.flatnonzero(val >= (1.0 - CUT_SEED_MARGIN) * g["p_max_kW"]):
+                row = {key: g[key][k] for key in ("x00", "x10", "x01", "alpha", "beta", "gamma")}
+                row["p_max_kW"] = g["p_max_kW"][k]
+                c0[k, j], cv[k, j], cf[k, j] = tangent_cut(row, float(vv[k]), float(ff[k]))
         inst.cut_c0, inst.cut_cv, inst.cut_cf = c0, cv, cf
 
     def _power_violations(self, inst: Instance, plan: Plan) -> list[int]:

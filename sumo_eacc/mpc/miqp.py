@@ -752,8 +752,10 @@ class Reducer:
             gu = gl = np.zeros(0)
         # drop numerical noise (cancellations) relative to each row
         if GA.nnz:
-            rmax = np.maximum.reduceat(np.abs(GA.data), GA.indptr[:-1]) if GA.nnz else None
-            rmax = np.where(np.diff(GA.indptr) > 0, rmax, 0.0)
+            # reduceat over the non-empty rows only (an empty last row would index past the data)
+            full = np.diff(GA.indptr) > 0
+            rmax = np.zeros(GA.shape[0])
+            rmax[full] = np.maximum.reduceat(np.abs(GA.data), GA.indptr[:-1][full])
             rowof = np.repeat(np.arange(GA.shape[0]), np.diff(GA.indptr))
             GA.data[np.abs(GA.data) <= 1e-13 * rmax[rowof]] = 0.0
             GA.eliminate_zeros()

@@ -143,3 +143,43 @@ def test_baseline_default_equals_clarabel_on_the_paper_qcqp(kind):
         assert np.all(plan.engine_on == 1.0)
         assert abs(res.objective - r_ref.objective) <= 1e-6 * max(1.0, abs(r_ref.objective)), \
             (kind, seed, res.objective, r_ref.objective)
+
+
+def test_power_limit_binds_through_cut_rounds_when_not_seeded():
+    """Cuts of f_app ≤ P_max are seeded only near the limit; a plan that crosses it anyway gets
+    the tangent at its point in the cut rounds: the result respects P_max (within the rounds'
+    0.5 kW) and is not worse than the paper's QCQP optimum (the cuts are an outer approximation)."""
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from instances import observation
+
+    from sumo_eacc.mpc.builder import CUTS_PER_STEP
+
+    fast = make_controller("baseline", horizon=8)
+    ref = make_controller("baseline", horizon=8, solver="CLARABEL")
+    inst, *_ = fast.build_instance(observation("follow", seed=0))  # accelerates: power peaks
+    plan, res = fast.solve_instance(inst.copy(), None)
+    assert res.usable
+    v, f = plan.v_mps[:-1], plan.traction_kN
+    power = (inst.x00 + inst.x10 * v + inst.x01 * f + (inst.alpha * v + inst.beta * f) ** 2
+             + (inst.gamma * f) ** 2)
+    assert power.max() > 0
+    tight = inst.copy()
+    tight.p_max_kW = np.full_like(inst.p_max_kW, 0.8 * power.max())  # the limit now binds
+    g = {k: getattr(tight, k) for k in ("x00", "x10", "x01", "alpha", "beta", "gamma", "ft_max_kN", "p_max_kW")}
+    fast._seed_cuts(tight, np.r_[plan.v_mps[:1], plan.v_mps[:-1]], g)
+    assert tight.cut_c0.shape == (8, CUTS_PER_STEP)
+    # far below the limit every slot is the null cut -n <= 0; near it, real tangents are seeded
+    assert np.all(inst.cut_c0 == -1.0) and not inst.cut_cv.any() and not inst.cut_cf.any()
+    assert (tight.cut_cf > 0).any()
+    plan2, res2 = fast.solve_instance(tight.copy(), None)
+    _, r_ref = ref.solve_instance(tight.copy(), None)
+    assert res2.usable and r_ref.usable
+    v2, f2 = plan2.v_mps[:-1], plan2.traction_kN
+    p2 = (tight.x00 + tight.x10 * v2 + tight.x01 * f2 + (tight.alpha * v2 + tight.beta * f2) ** 2
+          + (tight.gamma * f2) ** 2)
+    assert np.all(p2 <= tight.p_max_kW + 0.5 + 1e-6)
+    assert res2.objective <= r_ref.objective + 1e-6 * max(1.0, abs(r_ref.objective))
+    assert res2.objective >= res.objective - 1e-9  # a tighter limit never helps

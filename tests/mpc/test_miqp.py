@@ -339,3 +339,19 @@ def test_perspective_reference_fills_off_steps_from_the_nearest_on_step():
     t2 = perspective_reference(sq, np.zeros(nz), mem)
     np.testing.assert_allclose(t2, t)
     assert np.all(perspective_reference(sq, np.zeros(nz)) == 0.0)  # no memory: nothing to shift
+
+
+def test_constant_rows_are_reduced_away():
+    """A constraint row without coefficients (e.g. a null cut −1 ≤ 0 of the engine-on baseline,
+    last in the standard form) is a constant: it neither breaks the reduction nor changes the
+    optimum (regression: the row-noise filter indexed past the data on an empty last row)."""
+    x = cp.Variable(3)
+    n = cp.Variable(2, boolean=True)
+    a = cp.Parameter(nonneg=True, value=0.0)
+    cons = [x >= -5, x <= 5, x[:2] <= 4 * n, a * x[2] <= 1]  # last row: 0 ≤ 1
+    prob = cp.Problem(cp.Minimize(cp.sum_squares(x - np.array([2.0, -1.0, 0.5])) + 3 * cp.sum(n)), cons)
+    prob.solve(solver=DAQP_BNB())
+    assert prob.status == cp.OPTIMAL
+    ref = cp.Problem(prob.objective, cons[:-1])
+    ref.solve(solver=cp.SCIP)
+    assert abs(prob.value - ref.value) <= 1e-6 * max(1.0, abs(ref.value))
