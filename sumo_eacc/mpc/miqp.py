@@ -1013,6 +1013,8 @@ class _QP:
 def _fixed_solve(red, bits, z_start=None, memory=None):
     """The QP with all bits fixed (cold DAQP solve, warm from ``z_start``); None if it fails.
 
+    The bits are substituted, not bounded: DAQP sees only the continuous variables (its setup
+    grows with n², so N = 15's 105 variables -> 90 cost ~25 % less).
     ``memory`` (a dict kept per problem): the multipliers of the last solve are kept there and
     start the next one (``dual_start``: DAQP's initial working set). In closed loop the active
     set changes little from step to step: about half the time of a cold solve at N = 15. DAQP
@@ -1020,21 +1022,39 @@ def _fixed_solve(red, bits, z_start=None, memory=None):
     iterations.
     """
     daqp = _daqp()
-    bu = red.bu.copy()
-    bl = red.bl.copy()
-    bu[red.bin_pos] = bits
-    bl[red.bin_pos] = bits
+    bp = red.bin_pos
+    nz = red.H.shape[0]
+    bits = np.asarray(bits, float)
+    if bp.size:
+        c = np.ones(nz, bool)
+        c[bp] = False
+        c = np.flatnonzero(c)
+        H = red.H[np.ix_(c, c)]
+        f = red.f[c] + red.H[np.ix_(c, bp)] @ bits
+        A = red.A[:, c]
+        shift = red.A[:, bp] @ bits
+        gu, gl = red.bu[nz:], red.bl[nz:]
+        bu = np.concatenate([red.bu[c], np.where(gu >= INF, INF, gu - shift)])
+        bl = np.concatenate([red.bl[c], np.where(gl <= -INF, -INF, gl - shift)])
+        if np.any(red.bl[bp] > bits + 1e-9) or np.any(red.bu[bp] < bits - 1e-9):
+            return None  # the bits violate their own bounds
+    else:
+        c, H, f, A, bu, bl = np.arange(nz), red.H, red.f, red.A, red.bu.copy(), red.bl.copy()
     kw = dict(eps_prox=0.0)
     if z_start is not None:
-        zs = np.array(z_start, float)
-        zs[red.bin_pos] = bits
-        kw["primal_start"] = zs
+        kw["primal_start"] = np.array(z_start, float)[c]
     elif memory is not None and getattr(memory.get("fixed_lam"), "size", -1) == bu.size:
         kw["dual_start"] = memory["fixed_lam"]
-    z, fv, flag, info = daqp.solve(red.H, red.f, red.A, bu, bl, np.zeros(bu.size, dtype=np.int32), **kw)
+    zc, fv, flag, info = daqp.solve(np.ascontiguousarray(H), f, np.ascontiguousarray(A), bu, bl,
+                                    np.zeros(bu.size, dtype=np.int32), **kw)
     if memory is not None:
         memory["fixed_lam"] = np.array(info["lam"]) if flag in (1, 2) and "lam" in info else None
-    return np.array(z) if flag in (1, 2) else None
+    if flag not in (1, 2):
+        return None
+    z = np.empty(nz)
+    z[c] = zc
+    z[bp] = bits
+    return z
 
 
 def _gap(ub, lb):
@@ -1200,7 +1220,7 @@ def _solve_native(red, binary_start, time_limit, rel_gap, settings, finish, dead
     if binary_start is not None:
         bits = np.clip(np.round(np.asarray(binary_start, float).ravel()), 0, 1)
         if bits.size == nb:
-            cold = getattr(costs.get("fixed_lam"), "size", -1) != red.bu.size
+            cold = getattr(costs.get("fixed_lam"), "size", -1) != red.bu.size - nb  # see _fixed_solve
             t_cold = time.perf_counter()
             z_ws = _fixed_solve(red, bits, memory=costs)
             if cold:  # the reserve for the root bound and the polish needs a cold QP's cost
