@@ -71,6 +71,24 @@ def _record(start_s: float, steps: int, out: str) -> None:  # runs in a child pr
         pickle.dump(recorded, fh)
 
 
+def _recording_digest() -> str:
+    """Digest of what the recorded steps depend on (the package's code, the corridor's files,
+    the data directory in use): a cached recording from other code or data is not reused."""
+    import hashlib
+
+    from ..bus.engine import advisor_map_dir
+    from ..config import NETWORKS_DIR
+
+    h = hashlib.sha1()
+    pkg = Path(__file__).resolve().parents[1]
+    for f in sorted(pkg.rglob("*.py")) + sorted((NETWORKS_DIR / "paper_corridor").rglob("*")):
+        if f.is_file():
+            h.update(str(f.relative_to(f.parents[1])).encode())
+            h.update(f.read_bytes())
+    h.update(str(advisor_map_dir()).encode())
+    return h.hexdigest()[:12]
+
+
 def record_observations(start_s: float, steps: int, cache: Path) -> list:
     if cache.exists():
         with open(cache, "rb") as fh:
@@ -319,7 +337,7 @@ def main(args) -> int:
         if f not in ("hmpc", "baseline"):
             raise InputError(f"unknown formulation {f!r}; choose hmpc, baseline")
     reference = args.reference or ("GUROBI" if "GUROBI" in S.installed("miqcqp") else "SCIP")
-    cache = Path(tempfile.gettempdir()) / f"sumo_eacc_bench_obs_{int(start)}_{steps}.pkl"
+    cache = Path(tempfile.gettempdir()) / f"sumo_eacc_bench_obs_{int(start)}_{steps}_{_recording_digest()}.pkl"
     observations = record_observations(start, steps, cache)
     try:
         ref_tl = None if str(args.reference_time_limit_ms).lower() == "none" else float(args.reference_time_limit_ms)
