@@ -253,9 +253,11 @@ class MPCController:
         """Cut pool for f_app ≤ P_max: tangents at the previous plan and at full traction, at
         the horizon steps where the limit can bind, i.e. where f_app at that point is within
         ``CUT_SEED_MARGIN`` of P_max. Elsewhere the slot holds the null cut −n ≤ 0, which the
-        reduction turns into a bound (no row for DAQP): f_app(v, 0) ≤ P_max holds by the fit,
-        and f_app is convex in F, so below full traction the limit is far. A plan that still
-        exceeds P_max gets the tangent at its point in the cut rounds of ``solve_instance``.
+        reduction turns into a bound (no row for DAQP). f_app is convex in F, so at a given
+        speed its largest value over [0, F_max] is at F = 0 (≤ P_max by the fit) or at F_max: a
+        step whose full-traction value at the predicted speed is far below P_max reaches the
+        limit only if its speed moves far from the prediction, and then the cut rounds of
+        ``solve_instance`` add the tangent at the plan's point.
         (On the paper corridor the limit never binds: the seeded rows were 12 % of DAQP's.)"""
         N = self.horizon
         c0 = -np.ones((N, CUTS_PER_STEP)); cv = np.zeros_like(c0); cf = np.zeros_like(c0)
