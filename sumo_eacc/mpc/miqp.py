@@ -1014,8 +1014,10 @@ class _QP:
 def _fixed_solve(red, bits, z_start=None, memory=None):
     """The QP with all bits fixed (cold DAQP solve, warm from ``z_start``); None if it fails.
 
-    The bits are substituted, not bounded: DAQP sees only the continuous variables. With the
-    bits pinned by bounds lo = hi the same solve cost 5x more (N = 15: 0.82 -> 0.16 ms per step).
+    The bits are substituted, not bounded: DAQP sees only the continuous variables, whose
+    Hessian is diagonal (the bits carry the switching couplings), and DAQP sets up a diagonal-H
+    problem ~10x faster. With the bits pinned by bounds lo = hi the same solve cost 5x more
+    (N = 15: 0.82 -> 0.16 ms per step).
     ``memory`` (a dict kept per problem): the multipliers of the last solve are kept there and
     start the next one (``dual_start``: DAQP's initial working set). In closed loop the active
     set changes little from step to step: about half the time of a cold solve at N = 15. DAQP
