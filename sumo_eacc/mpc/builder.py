@@ -399,6 +399,14 @@ def gear_arrays(gears, gear_index: np.ndarray) -> dict[str, np.ndarray]:
     return {k: np.asarray(v, float) for k, v in table.items()}
 
 
+def f_app_kW(coef, v_mps, f_kN):
+    """f_app(v, F) = x00 + x10 v + x01 F + (α v + β F)² + (γ F)² in kW (F in kN) from the
+    per-step coefficients in ``coef`` (a mapping: ``gear_arrays``' dict, a cut's row, or
+    ``vars(instance)``); scalars or arrays."""
+    lin = coef["alpha"] * v_mps + coef["beta"] * f_kN
+    return coef["x00"] + coef["x10"] * v_mps + coef["x01"] * f_kN + lin ** 2 + (coef["gamma"] * f_kN) ** 2
+
+
 def tangent_cut(fit_row: dict, v_mps: float, f_kN: float) -> tuple[float, float, float]:
     """Outer-approximation cut of f_app(v, F) ≤ P_max at (v, F), as c0·n + cv·w + cF·F ≤ 0.
 
@@ -407,7 +415,7 @@ def tangent_cut(fit_row: dict, v_mps: float, f_kN: float) -> tuple[float, float,
     """
     a, b, g = fit_row["alpha"], fit_row["beta"], fit_row["gamma"]
     lin = a * v_mps + b * f_kN
-    f_val = fit_row["x00"] + fit_row["x10"] * v_mps + fit_row["x01"] * f_kN + lin**2 + (g * f_kN) ** 2
+    f_val = f_app_kW(fit_row, v_mps, f_kN)
     gv = fit_row["x10"] + 2 * a * lin
     gf = fit_row["x01"] + 2 * b * lin + 2 * g * g * f_kN
     c0 = f_val - gv * v_mps - gf * f_kN - fit_row["p_max_kW"]

@@ -24,7 +24,7 @@ import numpy as np
 from .. import spat
 from . import solvers
 from .builder import (FAR_M, CUTS_PER_STEP, Instance, MPCProblem, Plan, ProblemShape, VehicleConstants,
-                      gear_arrays, stop_chords, tangent_cut)
+                      f_app_kW, gear_arrays, stop_chords, tangent_cut)
 from .observation import Command, Observation
 from .prediction import predict_lead_speeds
 from .settings import MPCSettings
@@ -268,8 +268,7 @@ class MPCController:
         v = np.maximum(prev_v[:N], 0.0)
         pts = ((v, prev_f), (v, g["ft_max_kN"]))
         for j, (vv, ff) in enumerate(pts):
-            lin = g["alpha"] * vv + g["beta"] * ff
-            val = g["x00"] + g["x10"] * vv + g["x01"] * ff + lin ** 2 + (g["gamma"] * ff) ** 2
+            val = f_app_kW(g, vv, ff)
             for k in np.flatnonzero(val >= (1.0 - CUT_SEED_MARGIN) * g["p_max_kW"]):
                 row = {key: g[key][k] for key in ("x00", "x10", "x01", "alpha", "beta", "gamma")}
                 row["p_max_kW"] = g["p_max_kW"][k]
@@ -277,16 +276,10 @@ class MPCController:
         inst.cut_c0, inst.cut_cv, inst.cut_cf = c0, cv, cf
 
     def _power_violations(self, inst: Instance, plan: Plan) -> list[int]:
-        out = []
-        for k in range(self.horizon):
-            if plan.engine_on[k] < 0.5:
-                continue
-            v, f = plan.v_mps[k], plan.traction_kN[k]
-            lin = inst.alpha[k] * v + inst.beta[k] * f
-            val = inst.x00[k] + inst.x10[k] * v + inst.x01[k] * f + lin**2 + (inst.gamma[k] * f) ** 2
-            if val > inst.p_max_kW[k] + 0.5:
-                out.append(k)
-        return out
+        """Horizon steps with the engine on whose plan exceeds P_max by more than 0.5 kW."""
+        val = f_app_kW(vars(inst), plan.v_mps[:-1], plan.traction_kN)
+        on = np.asarray(plan.engine_on) >= 0.5
+        return [int(k) for k in np.flatnonzero(on & (val > inst.p_max_kW + 0.5))]
 
     # ------------------------------------------------------------------------------------------
     def time_limit_ms(self) -> float | None:

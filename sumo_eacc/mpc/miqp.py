@@ -1029,6 +1029,8 @@ def _fixed_solve(red, bits, z_start=None, memory=None):
     nz = red.H.shape[0]
     bits = np.asarray(bits, float)
     if bp.size:
+        if np.any(red.bl[bp] > bits + 1e-9) or np.any(red.bu[bp] < bits - 1e-9):
+            return None  # the bits violate their own bounds
         c = np.ones(nz, bool)
         c[bp] = False
         c = np.flatnonzero(c)
@@ -1039,8 +1041,6 @@ def _fixed_solve(red, bits, z_start=None, memory=None):
         gu, gl = red.bu[nz:], red.bl[nz:]
         bu = np.concatenate([red.bu[c], np.where(gu >= INF, INF, gu - shift)])
         bl = np.concatenate([red.bl[c], np.where(gl <= -INF, -INF, gl - shift)])
-        if np.any(red.bl[bp] > bits + 1e-9) or np.any(red.bu[bp] < bits - 1e-9):
-            return None  # the bits violate their own bounds
     else:
         c, H, f, A, bu, bl = np.arange(nz), red.H, red.f, red.A, red.bu.copy(), red.bl.copy()
     kw = dict(eps_prox=0.0)

@@ -162,12 +162,14 @@ def test_power_limit_binds_through_cut_rounds_when_not_seeded():
     inst, *_ = fast.build_instance(observation("follow", seed=0))  # accelerates: power peaks
     plan, res = fast.solve_instance(inst.copy(), None)
     assert res.usable
-    v, f = plan.v_mps[:-1], plan.traction_kN
-    power = (inst.x00 + inst.x10 * v + inst.x01 * f + (inst.alpha * v + inst.beta * f) ** 2
-             + (inst.gamma * f) ** 2)
-    assert power.max() > 0
+    def power(i, p):  # f_app at the plan's points, written out independently of the builder
+        v, f = p.v_mps[:-1], p.traction_kN
+        return i.x00 + i.x10 * v + i.x01 * f + (i.alpha * v + i.beta * f) ** 2 + (i.gamma * f) ** 2
+
+    peak = power(inst, plan).max()
+    assert peak > 0
     tight = inst.copy()
-    tight.p_max_kW = np.full_like(inst.p_max_kW, 0.8 * power.max())  # the limit now binds
+    tight.p_max_kW = np.full_like(inst.p_max_kW, 0.8 * peak)  # the limit now binds
     g = {k: getattr(tight, k) for k in ("x00", "x10", "x01", "alpha", "beta", "gamma", "ft_max_kN", "p_max_kW")}
     fast._seed_cuts(tight, np.r_[plan.v_mps[:1], plan.v_mps[:-1]], g)
     assert tight.cut_c0.shape == (8, CUTS_PER_STEP)
@@ -177,9 +179,6 @@ def test_power_limit_binds_through_cut_rounds_when_not_seeded():
     plan2, res2 = fast.solve_instance(tight.copy(), None)
     _, r_ref = ref.solve_instance(tight.copy(), None)
     assert res2.usable and r_ref.usable
-    v2, f2 = plan2.v_mps[:-1], plan2.traction_kN
-    p2 = (tight.x00 + tight.x10 * v2 + tight.x01 * f2 + (tight.alpha * v2 + tight.beta * f2) ** 2
-          + (tight.gamma * f2) ** 2)
-    assert np.all(p2 <= tight.p_max_kW + 0.5 + 1e-6)
+    assert np.all(power(tight, plan2) <= tight.p_max_kW + 0.5 + 1e-6)
     assert res2.objective <= r_ref.objective + 1e-6 * max(1.0, abs(r_ref.objective))
     assert res2.objective >= res.objective - 1e-9  # a tighter limit never helps
