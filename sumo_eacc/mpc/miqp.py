@@ -82,6 +82,13 @@ _INT_TOL = 1e-6  # a relaxation value within this of 0/1 counts as integral
 _POLISH_TOL = 1e-12  # bits further than this from 0/1 get a polishing QP (rounding alone: ~1e-7 errors)
 #: theta of ``perspective_shift`` in the native B&B (0 = off)
 PERSPECTIVE_THETA = float(os.environ.get("SUMO_EACC_PERSPECTIVE_THETA", "1.0"))
+#: ``perspective_reference``: a square family that is off over the whole warm start is shifted
+#: around this fraction of its last on values. At x = 0 the shift's relaxation is loose by
+#: 1/2 p t^2 n (1 - n) (quadratic in t), on the ray x = n t it is tight; measured on the
+#: recorded N = 15 corridor (6216 steps): B&B nodes mean 35.0 / 19.7 / 20.8 / 24.1 and DAQP
+#: iterations 239 / 213 / 218 / 254 for 1.0 / 0.6 / 0.5 / 0.4 (a standing bus behind a stopped
+#: leader: 25 -> 1.2 nodes); N = 8: nodes 10.7 -> 4.7. Any value is exact.
+OFF_FAMILY_KAPPA = 0.6
 #: quadratic slacks as DAQP soft rows in the native B&B (``soft_form``)
 SOFT_SLACKS = os.environ.get("SUMO_EACC_SOFT_SLACKS", "1") != "0"
 DAQP_CLOCK_NODES = 32  # DAQP's B&B checks its time limit every this many nodes (measured)
@@ -435,9 +442,9 @@ def perspective_reference(squares, z, memory=None, tol=1e-9):
     """Reference values t for ``perspective_shift``: each square's value at z (the warm start),
     and where its bit is off there (value 0, which would leave the square unshifted) the value
     of the nearest step with the engine on, of the same square family (squares sharing one bit
-    are told apart by their order). A family that is off throughout keeps the values of the
-    last call (``memory``), if any. Measured at N = 15 (closed loop): B&B nodes median 37 -> 16
-    against the warm start's values alone."""
+    are told apart by their order). A family that is off throughout takes ``OFF_FAMILY_KAPPA``
+    times the values of the last call (``memory``, kept unscaled), if any. Measured at N = 15
+    (closed loop): B&B nodes median 37 -> 16 against the warm start's values alone."""
     A, bz = squares[0], squares[1]
     t = A @ z
     key = bz.tobytes()
@@ -456,12 +463,14 @@ def perspective_reference(squares, z, memory=None, tol=1e-9):
     if last is not None and (last[0] != key):
         last = None
     out = t.copy()
+    memg = []
     for g in fam[1]:
         tv = t[g]
         on = np.flatnonzero(np.abs(tv) > tol)
         if on.size == 0:
             if last is not None:
                 out[g] = last[1][g]
+                memg.append(g)
             continue
         j = np.arange(g.size)
         k = np.clip(np.searchsorted(on, j), 0, on.size - 1)
@@ -470,6 +479,10 @@ def perspective_reference(squares, z, memory=None, tol=1e-9):
         out[g] = np.where(np.abs(tv) > tol, tv, tv[near])
     if memory is not None:
         memory["persp_t"] = (key, out)
+    if memg and OFF_FAMILY_KAPPA != 1.0:  # kept unscaled in memory, scaled for this step only
+        out = out.copy()
+        for g in memg:
+            out[g] *= OFF_FAMILY_KAPPA
     return out
 
 

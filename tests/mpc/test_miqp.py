@@ -335,9 +335,12 @@ def test_perspective_reference_fills_off_steps_from_the_nearest_on_step():
     t = perspective_reference(sq, z, mem)
     np.testing.assert_allclose(t[:5], [3.0, 3.0, 3.0, 5.0, 5.0])
     np.testing.assert_allclose(t[5:], [6.0, 6.0, 6.0, 10.0, 10.0])
-    # engine off throughout: the last call's values are kept
+    # engine off throughout: a fraction of the last call's values, kept unscaled in memory
+    from sumo_eacc.mpc.miqp import OFF_FAMILY_KAPPA
+
     t2 = perspective_reference(sq, np.zeros(nz), mem)
-    np.testing.assert_allclose(t2, t)
+    np.testing.assert_allclose(t2, OFF_FAMILY_KAPPA * t)
+    np.testing.assert_allclose(perspective_reference(sq, np.zeros(nz), mem), t2)  # not kappa^2
     assert np.all(perspective_reference(sq, np.zeros(nz)) == 0.0)  # no memory: nothing to shift
 
 
