@@ -30,8 +30,13 @@ from .gearbox import best_gear, full_load_point
 from .model import BusModel
 from .resistance import aero_force_N, grade_force_N, rolling_force_N
 
-#: below this speed (m/s) and with a ≤ 0 the bus is at standstill
+#: below this speed (m/s) and with a ≤ STANDSTILL_ACCEL_MPS2 the bus is at standstill
 STANDSTILL_MPS = 0.05
+#: accelerations up to this (m/s²) at standstill speed are numerical noise of a standing bus
+#: (SUMO reports e.g. v = 5e-15 m/s, a = ±1e-15 m/s²), not a launch: over a 0.2 s step it is
+#: 2e-4 m/s. With a ≤ 0 alone, the sign of that noise decided between idle fuel and the
+#: rolling resistance as traction (+17 % fuel rate) on 720 standing steps of a corridor run.
+STANDSTILL_ACCEL_MPS2 = 1e-3
 #: accelerations beyond these bounds are not a bus (measurement glitch or unit error)
 MAX_ACCEL_MPS2 = 6.0
 MIN_ACCEL_MPS2 = -10.0
@@ -97,7 +102,7 @@ def _core(model: BusModel, v, a, grade, engine_on):
     grade = np.asarray(grade, float)
     on = np.asarray(engine_on, bool)
     v, a, grade, on = np.broadcast_arrays(v, a, grade, on)
-    standstill = (v < STANDSTILL_MPS) & (a <= 0.0)
+    standstill = (v < STANDSTILL_MPS) & (a <= STANDSTILL_ACCEL_MPS2)
     demand = (p.equivalent_mass_kg * a + rolling_force_N(p, grade) + grade_force_N(p, grade) + aero_force_N(p, v))
     demand = np.where(standstill, 0.0, demand)
     traction = np.maximum(demand, 0.0)

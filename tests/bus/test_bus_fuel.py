@@ -28,6 +28,13 @@ def test_standstill_is_idle_fuel(any_model):
     # on a grade the brakes hold the bus; still idle fuel
     s = step_fuel(any_model, 0.0, 0.0, 0.05, True)
     assert s.fuel_g_s == pytest.approx(e.idle_fuel_g_s) and s.brake_N > 0
+    # SUMO's noise on a standing bus (v ~ 1e-14, a ~ +-1e-15) is standstill whatever its sign
+    for a in (5e-15, -5e-15):
+        s = step_fuel(any_model, 1e-14, a, 0.0, True)
+        assert s.traction_N == 0.0 and s.fuel_g_s == pytest.approx(e.idle_fuel_g_s)
+    # a launch, however gentle, is not
+    s = step_fuel(any_model, 0.0, 0.05, 0.0, True)
+    assert s.traction_N > 0 and s.fuel_g_s > e.idle_fuel_g_s
 
 
 def test_coasting_with_engine_on_burns_zero_torque_fuel_of_the_gear(any_model):
