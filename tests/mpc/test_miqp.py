@@ -375,6 +375,8 @@ def test_soft_form_is_the_same_miqp(hmpc8, kind):
     found (traction rate as a range row, desired gap, stop tolerance), and DAQP's B&B on the
     soft form gives the explicit form's optimum, with the slacks filled in at their optimal
     values; the same holds for every fixed engine sequence (a plain QP)."""
+    import daqp
+
     from sumo_eacc.mpc.miqp import _daqp_soft, soft_form
 
     qp = _reduced(hmpc8, kind, seed=1)
@@ -396,8 +398,6 @@ def test_soft_form_is_the_same_miqp(hmpc8, kind):
     for bits in [np.ones(N), np.zeros(N)] + [rng.integers(0, 2, N).astype(float) for _ in range(4)]:
         lo, hi = red.bl.copy(), red.bu.copy()
         lo[red.bin_pos] = hi[red.bin_pos] = bits
-        import daqp
-
         za, _, fa, _ = daqp.solve(red.H, red.f, red.A, hi, lo, np.zeros(red.bu.size, dtype=np.int32), eps_prox=0.0)
         fixed = soft_form(red.H, red.f, red.A, hi, lo, red.bin_pos, red.squares)
         zb, _, fb, _ = _daqp_soft(fixed, np.zeros(red.bu.size, dtype=np.int32), dict(eps_prox=0.0))
