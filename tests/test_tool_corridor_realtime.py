@@ -22,7 +22,7 @@ def test_reports_the_real_time_factor_with_provenance(tmp_path):
     assert r["simulated_s"] > 0 and r["wall_s"] > 0
     assert abs(r["real_time_factor"] - r["simulated_s"] / r["wall_s"]) < 1e-9
     assert d["median_real_time_factor"] == r["real_time_factor"]
-    assert r["collisions"] == 0 and r["red_light_violations"] == 0
+    assert r["collisions"] == 0 and r["red_light_violations"] == 0 and r["fallbacks"] == 0
     assert r["solve_ms_median"] > 0 and r["steps"] > 0
     assert d["versions"]["sumo"] and d["config"]["horizon"] == 8 and r["config"]["controller"]["solver"]
     # a second call measures again (never reuses the finished run's timing)

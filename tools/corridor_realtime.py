@@ -9,8 +9,9 @@ Each repetition is one run in a fresh process (libsumo: one simulation per proce
 time so runs do not compete, through the sweep machinery (``sumo_eacc.studies.sweep.execute_run``;
 repetition i lives in ``OUT/rep<i>/``; an earlier run there is removed, a timing is never reused). The wall time is the run's own (``run_simulation``: SUMO
 start to results, as ``sumo-eacc run`` prints it), the factor is simulated time / wall time.
-Reported: every repetition, the median, min and max factor, the controller's step time (median /
-mean / p95 of ``solve_ms``), fuel and the safety counts; ``OUT/corridor_realtime.json`` carries
+Reported: every repetition, the median, min and max factor, the controller's step time (the run
+summary's ``solve_ms``: median / p95 / max over the solved steps), fuel, the safety counts and
+the fallbacks; ``OUT/corridor_realtime.json`` carries
 the versions and the full configuration of the runs. On a shared machine the spread between
 repetitions is ±15 %: compare medians.
 """
@@ -33,13 +34,11 @@ sys.path.insert(0, str(ROOT))
 from sumo_eacc.studies import sweep  # noqa: E402
 
 SAFETY = ("collisions", "red_light_violations", "bus_stops_missed", "emergency_brakes", "sumo_overrides",
-          "teleports", "fallbacks")
+          "teleports")
 
 
 def measure(out: Path, cfg: dict, scenario: str) -> dict:
-    """One repetition: run it, then read its run.json, summary.json and controller times."""
-    import pandas as pd
-
+    """One repetition: run it, then read its run.json (steps, times) and summary.json."""
     rid = sweep.run_id(cfg)
     shutil.rmtree(out / "runs" / rid, ignore_errors=True)  # a timing is never reused
     res = sweep.execute_run({"run_id": rid, "config": cfg, "scenario_path": scenario, "out_dir": str(out),
@@ -49,18 +48,14 @@ def measure(out: Path, cfg: dict, scenario: str) -> dict:
     run_dir = out / "runs" / rid
     meta = json.loads((run_dir / "run.json").read_text())
     summary = json.loads((run_dir / "summary.json").read_text())
-    tr = pd.read_parquet(run_dir / "trace.parquet", columns=["role", "solve_ms"])
-    solve = tr.loc[tr["role"] == "bus", "solve_ms"].dropna()
-    solve = solve[solve > 0]  # dwell steps are skipped with 0 ms
+    solve = summary.get("solve_ms") or {}  # over the solved steps (dwell steps are skipped)
     return {
         "run_dir": str(run_dir), "steps": int(meta["steps"]), "simulated_s": float(meta["sim_s"]),
         "wall_s": float(meta["sim_wall_s"]), "real_time_factor": float(meta["sim_s"]) / float(meta["sim_wall_s"]),
         "loop_steps_per_s": meta.get("loop_steps_per_s"),
-        "solve_ms_median": float(solve.median()) if len(solve) else None,
-        "solve_ms_mean": float(solve.mean()) if len(solve) else None,
-        "solve_ms_p95": float(solve.quantile(0.95)) if len(solve) else None,
+        "solve_ms_median": solve.get("median"), "solve_ms_p95": solve.get("p95"), "solve_ms_max": solve.get("max"),
         "fuel_g": summary.get("fuel_g"), "trip_time_s": summary.get("trip_time_s"),
-        **{k: summary.get(k) for k in SAFETY},
+        **{k: summary.get(k) for k in SAFETY}, "fallbacks": (summary.get("fallbacks") or {}).get("total"),
         "versions": summary.get("versions"), "config": summary.get("config"),
     }
 
