@@ -181,6 +181,7 @@ class _Bus:
     route_index: int = 0          # last observed route index
     route_length_m: float = float("nan")   # driving distance from the departure to the route's end
     stops_planned: int = 0        # stops in the plan at departure
+    in_teleport: bool = False     # off the network in a SUMO teleport (kept; recorded again when back)
 
 
 @dataclass
@@ -424,6 +425,7 @@ def run_simulation(scenario: Scenario, controller_factory: Callable[[str], Any],
     supervisors: dict[str, Supervisor] = {}
     tls_watch = TlsWatch(sim, dt)
     leader_at_end: dict[str, bool] = {}     # leaders of the last step: on their last route edge?
+    teleporting: set[str] = set()           # vehicles in a SUMO teleport, off the network
     route_len: dict[str, int] = {}
     ctrl_cfg: dict = {}
     pbar = None
@@ -505,6 +507,10 @@ def run_simulation(scenario: Scenario, controller_factory: Callable[[str], Any],
             arrived = frozenset(sim.simulation.getArrivedIDList())
             ids = frozenset(V.getIDList())
             cols = tuple((c.collider, c.victim) for c in sim.simulation.getCollisions())
+            # a SUMO teleport takes the vehicle off the network (out of getIDList) until it ends
+            tp_start = frozenset(sim.simulation.getStartingTeleportIDList())
+            tp_end = frozenset(sim.simulation.getEndingTeleportIDList())
+            teleporting = (teleporting | tp_start) - tp_end
             # vehicle.remove reports the vehicle as arrived: a leader "arriving" off its last edge
             # was removed, and the monitors must see it vanish
             removed = frozenset(v for v in arrived if leader_at_end.get(v) is False)
@@ -512,9 +518,10 @@ def run_simulation(scenario: Scenario, controller_factory: Callable[[str], Any],
             # a bus that crossed a line in this step is judged by them (not by the state read a
             # step earlier: a light turning green as a standing bus pulls off is no violation)
             approached = {b.monitor.approached for b in buses.values()} - {None, ""}
-            ev = SimEvents(now, cols, frozenset(sim.simulation.getStartingTeleportIDList()), arrived - removed,
+            ev = SimEvents(now, cols, tp_start, arrived - removed,
                            ids, program_changes=tls_watch.step(now),
-                           light_states={t: sim.trafficlight.getRedYellowGreenState(t) for t in approached})
+                           light_states={t: sim.trafficlight.getRedYellowGreenState(t) for t in approached},
+                           teleporting=frozenset(teleporting))
             leader_at_end = {}
             for tls in ev.program_changes:
                 notes.append(f"light {tls}: program/timing changed at run time (t={now:.1f} s)")
@@ -528,16 +535,32 @@ def run_simulation(scenario: Scenario, controller_factory: Callable[[str], Any],
                     add_bus(vid, now)
             # vehicles that left
             for vid in list(buses):
-                if vid not in ids:
-                    # vehicle.remove also reports the bus as "arrived": an arrival off the last
-                    # route edge is a removal
-                    if vid not in arrived or buses[vid].route_index < buses[vid].route_len - 1:
-                        rec.mark_last(vid, "ev_vanished", 1)
-                        notes.append(f"{vid} vanished at t={now:.1f} s without arriving (removed)")
-                    else:   # arrived at the end of its route during the step that ended at `now`
-                        rec.mark_last(vid, "ev_arrived", 1)
-                    done.add(vid)
-                    del buses[vid]
+                b = buses[vid]
+                if vid in ids:
+                    if b.in_teleport:   # back on the network: recording resumes, counted once already
+                        b.in_teleport = False
+                        b.monitor.after_teleport()
+                        supervisors[vid] = Supervisor(b.decel_e, leader_decel)
+                        notes.append(f"{vid}: back on the network after a SUMO teleport at t={now:.1f} s "
+                                     f"(edge {V.getRoadID(vid)})")
+                    continue
+                if vid in teleporting and vid not in arrived:
+                    if not b.in_teleport:   # the teleport is counted on the bus's last row before it
+                        b.in_teleport = True
+                        rec.mark_last(vid, "ev_teleport", 1)
+                        b.monitor.counts["ev_teleport"] = b.monitor.counts.get("ev_teleport", 0) + 1
+                        notes.append(f"{vid}: teleported (SUMO teleport, off the network) at t={now:.1f} s")
+                    continue
+                # vehicle.remove also reports the bus as "arrived": an arrival off the last
+                # route edge is a removal (a bus arriving out of a teleport has arrived)
+                if vid not in arrived or (buses[vid].route_index < buses[vid].route_len - 1
+                                          and not b.in_teleport):
+                    rec.mark_last(vid, "ev_vanished", 1)
+                    notes.append(f"{vid} vanished at t={now:.1f} s without arriving (removed)")
+                else:   # arrived at the end of its route during the step that ended at `now`
+                    rec.mark_last(vid, "ev_arrived", 1)
+                done.add(vid)
+                del buses[vid]
             # lead replay (speed to reach at the end of the coming step)
             if lead is not None and lead.vid in ids:
                 if lead.profile is not None and not lead.released:
@@ -557,6 +580,8 @@ def run_simulation(scenario: Scenario, controller_factory: Callable[[str], Any],
                     _record_lead(sim, rec, lead, now, cache)
             # controlled buses: observe, decide, supervise, apply, monitor, record
             for vid, b in buses.items():
+                if b.in_teleport:
+                    continue
                 obs, st = b.observer.observe(now)
                 b.route_index = max(b.route_index, int(st.route_index))
                 cmd = b.last_cmd

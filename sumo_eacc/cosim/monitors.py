@@ -23,7 +23,9 @@ be recomputed from the trace alone):
 * ``ev_sumo_override`` — SUMO's speed differs from the speed the driver set (e.g. SUMO brakes
   hard into a stop it thinks the bus is about to miss): SUMO never overrides silently.
 * ``ev_teleport`` (SUMO's teleport, or a jump along the route the speed cannot explain, e.g.
-  ``vehicle.moveTo``), ``ev_vanished`` (removed without arriving), ``ev_cut_in``,
+  ``vehicle.moveTo``; a teleport that takes the bus off the network is counted once, on its last
+  row before it, and the bus is recorded again when SUMO puts it back), ``ev_vanished`` (removed
+  without arriving), ``ev_cut_in``,
   ``ev_leader_vanished`` (the leader left the simulation while within sensor range),
   ``ev_program_change`` (the bus's next light changed program or timing at run time; the
   driver's ``TlsWatch`` says which lights changed).
@@ -34,16 +36,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-try:
-    from ..spat import COMFORT_DECEL_MPS2, could_stop, signal_class
-except ImportError:  # pragma: no cover - until spat.py's rule lands
-    COMFORT_DECEL_MPS2 = 2.0
-
-    def could_stop(distance_m, speed_mps, decel_mps2=COMFORT_DECEL_MPS2, reaction_s=0.0):
-        return speed_mps * reaction_s + speed_mps ** 2 / (2 * decel_mps2) <= max(0.0, distance_m) + 1e-9
-
-    def signal_class(ch):
-        return {"G": "G", "g": "G", "o": "G", "O": "G", "y": "Y", "Y": "Y"}.get(ch, "R")
+from ..spat import COMFORT_DECEL_MPS2, could_stop, signal_class
 
 EVENT_COLUMNS = (
     "ev_collision", "ev_red_light", "ev_stop_served", "ev_stop_missed", "ev_stop_at_red",
@@ -68,6 +61,7 @@ class SimEvents:
     vehicle_ids: frozenset = frozenset()
     program_changes: frozenset = frozenset()   # lights whose program/timing changed this step
     light_states: dict = field(default_factory=dict)  # tls id -> state string after this step
+    teleporting: frozenset = frozenset()       # vehicles in a SUMO teleport (off the network)
 
 
 def empty_events() -> dict:
@@ -176,7 +170,8 @@ class BusMonitor:
                 ev["ev_cut_in"] = 1
         # the leader left the simulation without arriving (also when another car is seen behind it)
         if prev is not None and prev.leader_id and prev.leader_id != st.leader_id \
-                and prev.leader_id not in sim.vehicle_ids and prev.leader_id not in sim.arrived:
+                and prev.leader_id not in sim.vehicle_ids and prev.leader_id not in sim.arrived \
+                and prev.leader_id not in sim.teleporting:
             ev["ev_leader_vanished"] = 1
         ev["ev_program_change"] = int(bool(st.next_tls) and st.next_tls in sim.program_changes)
         ev["speeding"] = bool(st.speed_mps > st.speed_limit_mps + 0.1)
@@ -194,6 +189,14 @@ class BusMonitor:
     def approached(self) -> str | None:
         """The light the bus had ahead at its last update (its state is read after the next step)."""
         return self._prev.next_tls if self._prev is not None else None
+
+    def after_teleport(self) -> None:
+        """The bus is back on the network after a SUMO teleport (counted when it began): nothing
+        is judged across the jump (no second teleport from the odometer, no line crossing, no
+        cut-in), and the speed SUMO gives it is no override."""
+        self._prev = None
+        self._approach, self._could_stop = None, False
+        self._last_applied = None
 
     def applied(self, speed_mps: float | None) -> None:
         """The speed the driver set for the coming step (None for SUMO-driven peers)."""
