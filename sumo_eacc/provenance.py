@@ -116,3 +116,37 @@ def code_digest() -> str:
         h.update(str(f.relative_to(pkg)).encode())
         h.update(f.read_bytes())
     return h.hexdigest()[:12]
+
+
+def atomic_write(path, content) -> Path:
+    """Write ``path`` whole or not at all, the one atomic writer of the package: into a temp file
+    in the same folder (a dotfile ending in ``.tmp``), then ``os.replace``; an interrupt at any
+    point leaves the previous complete file and no temp. ``content``: text, bytes, or a function
+    that writes the temp path it is given (``fig.savefig``, ``DataFrame.to_parquet``, an XML
+    tree's ``write``; formats are then explicit, the temp name has no meaningful suffix).
+    The file is readable by everyone (0644), as every output. Returns ``path``."""
+    import tempfile
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=str(path.parent))
+    try:
+        if callable(content):
+            os.close(fd)
+            content(Path(tmp))
+        else:
+            with os.fdopen(fd, "wb") as fh:
+                fh.write(content.encode() if isinstance(content, str) else content)
+        os.chmod(tmp, 0o644)   # mkstemp makes 0600
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+    return path
+
+
+def write_json(path, obj, **dump_kw) -> Path:
+    """``obj`` as indented JSON (``atomic_write``); ``dump_kw`` go to ``json.dumps``."""
+    import json
+
+    return atomic_write(path, json.dumps(obj, **{"indent": 2, **dump_kw}) + "\n")

@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
+from ..provenance import write_json
 
 HORIZONS = (8, 15, 25)
 #: Largest constraint violation (scaled units) of a reference plan whose value is used, per
@@ -111,20 +112,6 @@ def record_observations(start_s: float, steps: int, cache: Path) -> list:
                          "lower --start or --steps")
     os.replace(tmp, cache)
     return obs[:steps]
-
-
-def write_json(out: Path, doc: dict) -> None:
-    """The benchmark JSON, atomically (temp file in the same folder + rename; no stray temp)."""
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".tmp", dir=str(out.parent))
-    try:
-        with os.fdopen(fd, "w") as fh:
-            fh.write(json.dumps(doc, indent=2) + "\n")
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, out)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
 
 
 def _machine() -> dict:

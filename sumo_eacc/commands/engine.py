@@ -3,9 +3,7 @@
 from __future__ import annotations
 
 import json
-import os
 import sys
-import tempfile
 from pathlib import Path
 
 from ..errors import InputError
@@ -99,17 +97,12 @@ def plot(model, path: Path) -> None:
     ax2.set_xlim(0, grid.v_mps[-1])
     ax2.set_ylim(0, grid.force_N[-1] / 1e3)
     ax2.grid(alpha=0.3)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=".engine-", suffix=".png", dir=str(path.parent))
-    os.close(fd)
+    from ..provenance import atomic_write
+
     try:
-        fig.savefig(tmp, dpi=120)
-        os.chmod(tmp, 0o644)  # mkstemp makes 0600
-        os.replace(tmp, path)
+        atomic_write(path, lambda tmp: fig.savefig(tmp, format="png", dpi=120))
     finally:
         plt.close(fig)
-        if os.path.exists(tmp):
-            os.unlink(tmp)
 
 
 def main(args) -> int:

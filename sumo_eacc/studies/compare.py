@@ -30,14 +30,14 @@ import math
 import os
 import subprocess
 import sys
-import tempfile
 import threading
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Callable
 
 from ..errors import InputError
+from ..provenance import atomic_write, write_json
 from .savings import decompose, fuel_savings_pct, incomplete_reason, relative_diff_pct
 
 from ..cosim.peers import CONTROLLERS, PEERS  # the one registry of controller names (peers: SUMO drives)
@@ -101,19 +101,6 @@ class RunOutcome:
     wall_s: float | None = None
     error: str | None = None
     summary: dict | None = None
-
-
-def _atomic_write(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=str(path.parent))
-    try:
-        with os.fdopen(fd, "w") as fh:
-            fh.write(text)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
 
 
 def is_finished(run_dir: Path, spec: RunSpec | None = None) -> bool:
@@ -245,11 +232,9 @@ def execute_runs(specs: list[RunSpec], runs_dir: Path, workers: int = 2, runner:
                 (d / ".cpu_s").unlink()
             except (OSError, ValueError):
                 pass
-            _atomic_write(d / "spec.json", json.dumps({"key": spec.key(), "purpose": spec.purpose,
-                                                       "wall_s": round(wall, 2),
-                                                       "finished_unix": round(time.time(), 1),
-                                                       "cpu_s": None if cpu is None else round(cpu, 2)},
-                                                      indent=2) + "\n")
+            write_json(d / "spec.json", {"key": spec.key(), "purpose": spec.purpose, "wall_s": round(wall, 2),
+                                         "finished_unix": round(time.time(), 1),
+                                         "cpu_s": None if cpu is None else round(cpu, 2)})
             outcomes[spec.name] = RunOutcome(spec, d, "done", wall, summary=read_summary(d))
             s = outcomes[spec.name].summary
             log(f"  [{n}/{len(todo)}] done {spec.name} in {wall:.0f} s: fuel {s.get('fuel_g')} g, "
@@ -567,11 +552,11 @@ def run_compare(scenario_arg: str, controllers: list[str], out_dir: Path, horizo
            "the scenario's buses; trip time is the longest bus trip (truncated at --until).", ""]
     md += [f"![{p.stem}]({p.name})" for p in files] + [""]
     md += [f"- note: {n}" for n in notes]
-    _atomic_write(out_dir / "compare.md", "\n".join(md) + "\n")
-    _atomic_write(out_dir / "compare.csv", csv_text(rows))
+    atomic_write(out_dir / "compare.md", "\n".join(md) + "\n")
+    atomic_write(out_dir / "compare.csv", csv_text(rows))
     result = {"scenario": scenario.name, "controllers": controllers, "reference": reference,
               "horizon": horizon, "until_s": until_s, "rows": rows, "failed": failed,
               "runs": {s.name: str(outcomes[s.name].out_dir) for s in specs if s.name in outcomes},
               "figures": [p.name for p in files], "notes": notes}
-    _atomic_write(out_dir / "compare.json", json.dumps(result, indent=2, default=str) + "\n")
+    write_json(out_dir / "compare.json", result, default=str)
     return result

@@ -32,8 +32,6 @@ from __future__ import annotations
 
 import gzip
 import math
-import os
-import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -96,16 +94,12 @@ def _save(fig, path: Path) -> PlotResult:
     path.parent.mkdir(parents=True, exist_ok=True)
     axes = [{"title": ax.get_title(), "xlabel": ax.get_xlabel(), "ylabel": ax.get_ylabel()}
             for ax in fig.axes if ax.get_visible() and ax.axison]
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}-", suffix=".png", dir=str(path.parent))
-    os.close(fd)
+    from ..provenance import atomic_write
+
     try:
-        fig.savefig(tmp, dpi=110)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
+        atomic_write(path, lambda tmp: fig.savefig(tmp, format="png", dpi=110))
     finally:
         plt.close(fig)
-        if os.path.exists(tmp):
-            os.unlink(tmp)
     return PlotResult(path=path, axes=axes)
 
 

@@ -19,12 +19,11 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import uuid
 from pathlib import Path
 
 from ..cosim.peers import PEERS  # the one registry of controller names
 from ..errors import InputError
+from ..provenance import atomic_write
 from .sweep import read_results
 
 FIG_DPI = 130
@@ -81,24 +80,9 @@ def _md_table(header: list[str], rows: list[list]) -> str:
     return "\n".join(out)
 
 
-def _atomic_text(path: Path, text: str) -> None:
-    tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex[:8]}.tmp")
-    try:
-        tmp.write_text(text)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
-
-
-def _atomic_fig(fig, path: Path) -> None:
-    tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex[:8]}.tmp")
-    try:
-        fig.savefig(tmp, format="png", dpi=FIG_DPI, bbox_inches="tight")
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
+def save_figure(fig, path: Path) -> None:
+    """A report figure as PNG, atomically (``provenance.atomic_write``)."""
+    atomic_write(path, lambda tmp: fig.savefig(tmp, format="png", dpi=FIG_DPI, bbox_inches="tight"))
 
 
 def _scen_label(s: str) -> str:
@@ -162,7 +146,7 @@ def plot_savings(df, reference: str, path: Path) -> bool:
         ax.tick_params(labelsize=10)
     fig.suptitle("Fuel savings per controller and horizon", fontsize=13)
     fig.tight_layout()
-    _atomic_fig(fig, path)
+    save_figure(fig, path)
     plt.close(fig)
     return True
 
@@ -197,7 +181,7 @@ def plot_fuel_time(df, path: Path) -> bool:
         ax.legend(fontsize=9, loc="best", framealpha=0.85)
     fig.suptitle("Fuel vs trip time (each point = one run)", fontsize=13)
     fig.tight_layout()
-    _atomic_fig(fig, path)
+    save_figure(fig, path)
     plt.close(fig)
     return True
 
@@ -377,6 +361,6 @@ def build_report(out_dir) -> dict[str, Path]:
     if len(pending):
         lines += [f"{len(pending)} run(s) not run yet (interrupted sweep): rerun the same sweep command.", ""]
     path = out_dir / "report.md"
-    _atomic_text(path, "\n".join(lines))
+    atomic_write(path, "\n".join(lines))
     files["report.md"] = path
     return files

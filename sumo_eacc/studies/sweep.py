@@ -57,6 +57,7 @@ from itertools import product
 from pathlib import Path
 
 from ..errors import InputError
+from ..provenance import atomic_write, write_json
 from .savings import decompose, fuel_savings_pct, incomplete_reason
 
 # ------------------------------------------------------------------------------------ options
@@ -376,13 +377,7 @@ def _place(tmp: Path, final: Path) -> bool:
 
 
 def _write_json(p: Path, obj) -> None:
-    t = p.with_name(f".{p.name}.{uuid.uuid4().hex[:8]}.tmp")
-    try:
-        t.write_text(json.dumps(obj, indent=2, allow_nan=False, default=str) + "\n")
-        os.replace(t, p)
-    finally:
-        if t.exists():
-            t.unlink()
+    write_json(p, obj, allow_nan=False, default=str)
 
 
 # ----------------------------------------------------------------------------- one run (parent)
@@ -507,13 +502,7 @@ def _vehicle_elements(root: ET.Element):
 
 def _write_xml(tree: ET.ElementTree, path: Path) -> None:
     ET.indent(tree)
-    tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex[:8]}.tmp")
-    try:
-        tree.write(tmp, encoding="UTF-8", xml_declaration=True)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
+    atomic_write(path, lambda tmp: tree.write(tmp, encoding="UTF-8", xml_declaration=True))
 
 
 def build_variant(scenario, cfg: dict, folder: Path):
@@ -809,15 +798,7 @@ def write_results(df, out_dir: Path) -> dict[str, Path]:
     paths = {}
     for name, writer in (("results.parquet", lambda d, p: d.to_parquet(p, index=False)),
                          ("results.csv", lambda d, p: d.to_csv(p, index=False))):
-        final = out_dir / name
-        tmp = out_dir / f".{name}.{uuid.uuid4().hex[:8]}.tmp"
-        try:
-            writer(df, tmp)
-            os.replace(tmp, final)
-        finally:
-            if tmp.exists():
-                tmp.unlink()
-        paths[name] = final
+        paths[name] = atomic_write(out_dir / name, lambda tmp, w=writer: w(df, tmp))
     return paths
 
 

@@ -42,21 +42,20 @@ def _fig():
 
 
 def _writers():
-    from sumo_eacc.commands import bench, engine
+    from sumo_eacc import provenance
+    from sumo_eacc.commands import engine
     from sumo_eacc.cosim import record
-    from sumo_eacc.studies import compare, plots, report, sweep
+    from sumo_eacc.studies import plots, report, sweep
 
     frame = pd.DataFrame({"run_id": ["a"], "status": ["ok"]})
     return {
-        # name: (file written, write(folder))
-        "paper/compare text (results.json, report.md)": ("results.json",
-                                                         lambda d: compare._atomic_write(d / "results.json", "{}")),
-        "report markdown": ("report.md", lambda d: report._atomic_text(d / "report.md", "# new")),
-        "report figure": ("fig.png", lambda d: report._atomic_fig(_fig(), d / "fig.png")),
+        # name: (file written, write(folder)); provenance.atomic_write is the one atomic writer
+        "text (compare.md, report.md)": ("report.md", lambda d: provenance.atomic_write(d / "report.md", "# new")),
+        "json (results.json, study.json, bench.json)": ("results.json",
+                                                        lambda d: provenance.write_json(d / "results.json", {})),
+        "report figure": ("fig.png", lambda d: report.save_figure(_fig(), d / "fig.png")),
         "plots figure": ("space_time.png", lambda d: plots._save(_fig(), d / "space_time.png")),
-        "sweep json": ("study.json", lambda d: sweep._write_json(d / "study.json", {"a": 1})),
         "sweep results table": ("results.parquet", lambda d: sweep.write_results(frame, d)),
-        "bench json": ("bench.json", lambda d: bench.write_json(d / "bench.json", {"results": []})),
         "engine plot": ("engine.png", lambda d: engine.plot(_model(), d / "engine.png")),
         "run trace + summary": ("summary.json", lambda d: record.write_results(d, _trace(), {"new": True})),
     }

@@ -9,14 +9,14 @@ and everything derived from them, the clock, the machine's load).
 from __future__ import annotations
 
 import copy
-import json
 import sys
 import time
 from dataclasses import asdict
 from datetime import datetime, timezone
 from pathlib import Path
 
-from ..compare import RunOutcome, _atomic_write, execute_runs, read_summary
+from ...provenance import atomic_write, write_json
+from ..compare import RunOutcome, execute_runs, read_summary
 from ..savings import DEFINITION as SAVINGS_DEFINITION
 from .collect import collect
 from .figures import make_figures
@@ -166,6 +166,6 @@ def reproduce(out: Path, quick: bool = False, workers: int = 2, solver: str | No
                                   "accounting",
         },
     })
-    _atomic_write(out / "results.json", json.dumps(res, indent=2, default=str, allow_nan=False) + "\n")
-    _atomic_write(out / "report.md", report_markdown(res))
+    write_json(out / "results.json", res, default=str, allow_nan=False)
+    atomic_write(out / "report.md", report_markdown(res))
     return res
