@@ -55,3 +55,19 @@ def test_actuated_light_passed_at_green_stopped_at_red(tmp_path, controller):
     by_bus = b.groupby("vehicle_id")["ev_stop_at_red"].sum()
     assert (by_bus == 0).sum() >= 2, "some buses pass the green without stopping"
     assert (by_bus > 0).sum() >= 1, "and some stop at the red"
+
+
+def test_reader_bound_covers_the_green_a_bus_can_clear():
+    """The share of green bus-time (within 300 m of the line) in which the planner may rely on the
+    green lasting until the bus is through (tests/cosim/green_share.py). The guaranteed windows
+    cover 11.2 % of it (unchanged: a gap-actuated green may end at its next decision); with the
+    latest green end (cc52c63) 97.7 % -- before (e0cd368) the planner had only the guaranteed
+    windows and planned no stop at 35.7 % of the green (where it could not stop comfortably)."""
+    here = Path(__file__).resolve().parent
+    p = subprocess.run([sys.executable, str(here / "green_share.py")], capture_output=True, text=True,
+                       timeout=300, cwd=here.parents[1])
+    assert p.returncode == 0, p.stderr[-2000:]
+    r = json.loads(p.stdout.strip().splitlines()[-1])
+    assert r["green_bus_steps"] > 200
+    assert r["guaranteed_share"] <= r["bound_share"]
+    assert r["bound_share"] >= 0.95 and r["no_stop_share"] >= 0.95, r
