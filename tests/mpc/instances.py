@@ -29,3 +29,12 @@ def observation(kind: str, v0: float = 10.0, seed: int = 0) -> Observation:
         d = float(rng.uniform(30, 90))
         stop = BusStopAhead("BS2", d, d + 25.0, 10.0)
     return Observation(0.0, v0, 0.0, prof_d, grade, limit, leader=leader, lights=lights or (), bus_stop=stop)
+
+
+def standard_form(controller, kind: str, seed: int = 0):
+    """The controller's MIQP for ``observation(kind, seed=seed)`` in CVXPY's QP standard form
+    (``miqp.QPData``, through its compiled problem)."""
+    inst, *_ = controller.build_instance(observation(kind, seed=seed))
+    controller.problem.set(inst)
+    qp, _ = controller.problem.compiled().qp_data()
+    return qp

@@ -12,6 +12,7 @@ import pytest
 
 from sumo_eacc.errors import InputError
 from sumo_eacc.mpc import miqp, solvers
+from sumo_eacc.mpc.miqp import blas, bnb, native
 from sumo_eacc.mpc.controller import MPCController
 from sumo_eacc.mpc.settings import MPCSettings
 from sumo_eacc.mpc.solver_options import SolverOptions
@@ -69,7 +70,7 @@ def test_the_old_environment_variables_change_nothing():
 
 def test_the_options_reach_the_solver_and_keep_it_exact(monkeypatch):
     calls = {"shift": 0, "soft": 0}
-    shift, soft = miqp.perspective_shift, miqp.soft_form
+    shift, soft = native.perspective_shift, native.soft_form
 
     def counting_shift(*a, **kw):
         calls["shift"] += 1
@@ -79,8 +80,8 @@ def test_the_options_reach_the_solver_and_keep_it_exact(monkeypatch):
         calls["soft"] += 1
         return soft(*a, **kw)
 
-    monkeypatch.setattr(miqp, "perspective_shift", counting_shift)
-    monkeypatch.setattr(miqp, "soft_form", counting_soft)
+    monkeypatch.setattr(native, "perspective_shift", counting_shift)
+    monkeypatch.setattr(native, "soft_form", counting_soft)
     values = {}
     for theta, soft_rows in ((1.0, True), (0.0, False)):
         c = MPCController(MPCSettings(formulation="hmpc", horizon=8, solver="DAQP_BNB",
@@ -98,13 +99,13 @@ def test_the_options_reach_the_solver_and_keep_it_exact(monkeypatch):
 def test_default_mode_gives_the_solver_no_clock(monkeypatch):
     """Without real-time mode DAQP never gets a time limit, so nothing depends on the clock."""
     seen = []
-    real = miqp._daqp_soft
+    real = native.daqp_soft
 
     def recording(form, sense_cols, settings):
         seen.append(dict(settings))
         return real(form, sense_cols, settings)
 
-    monkeypatch.setattr(miqp, "_daqp_soft", recording)
+    monkeypatch.setattr(native, "daqp_soft", recording)
     for formulation in ("hmpc", "baseline"):
         c = MPCController(MPCSettings(formulation=formulation, horizon=8))
         assert c.time_limit_ms() is None
@@ -115,11 +116,11 @@ def test_default_mode_gives_the_solver_no_clock(monkeypatch):
 
 # ------------------------------------------------------------------------------ OpenBLAS
 def _threads():
-    return [get() for get, _ in miqp._openblas()]
+    return [get() for get, _ in blas._openblas()]
 
 
 def test_importing_and_constructing_leave_openblas_alone(monkeypatch):
-    if not miqp._openblas():
+    if not blas._openblas():
         pytest.skip("no OpenBLAS shipped with numpy/scipy here")
     before = _threads()
     miqp.limit_blas_threads(2)
@@ -130,18 +131,18 @@ def test_importing_and_constructing_leave_openblas_alone(monkeypatch):
         c = MPCController(MPCSettings(formulation="hmpc", horizon=8))
         assert _threads() == [2] * len(before)
         inside = []
-        real = miqp._solve_miqp
+        real = bnb._solve_miqp
 
         def spying(*a, **kw):
             inside.append(_threads())
             return real(*a, **kw)
 
-        monkeypatch.setattr(miqp, "_solve_miqp", spying)
+        monkeypatch.setattr(bnb, "_solve_miqp", spying)
         c.step(observation("follow", seed=0))
         assert inside and all(t == [1] * len(before) for t in inside)  # single-threaded inside the solve
         assert _threads() == [2] * len(before)                           # and restored after it
     finally:
-        for (_, put), n in zip(miqp._openblas(), before):
+        for (_, put), n in zip(blas._openblas(), before):
             put(n)
 
 
@@ -159,7 +160,7 @@ def test_the_reserve_is_for_nodes_only_with_binaries_and_capped():
 
 def _fake_timeout(monkeypatch, times: int):
     """DAQP stops by its time limit (flag -7, no plan) on the next ``times`` B&B / QP calls."""
-    real = miqp._daqp_soft
+    real = native.daqp_soft
     left = [times]
 
     def fake(form, sense_cols, settings):
@@ -168,7 +169,7 @@ def _fake_timeout(monkeypatch, times: int):
             return None, np.nan, -7, {"nodes": 1, "solve_time": 10.0, "setup_time": 1e-4, "iterations": 5}
         return real(form, sense_cols, settings)
 
-    monkeypatch.setattr(miqp, "_daqp_soft", fake)
+    monkeypatch.setattr(native, "daqp_soft", fake)
 
 
 def test_baseline_time_out_is_its_own_status_leads_to_the_fallback_and_costs_no_node_reserve(monkeypatch):
@@ -191,7 +192,7 @@ def test_hmpc_time_out_without_any_plan_is_its_own_status(monkeypatch):
     c = MPCController(MPCSettings(formulation="hmpc", horizon=8, solver="DAQP_BNB", realtime=True))
     inst, *_ = c.build_instance(observation("follow", seed=0))
     _fake_timeout(monkeypatch, 1)
-    monkeypatch.setattr(miqp, "_fixed_solve", lambda *a, **kw: None)  # no warm start, no all-on plan
+    monkeypatch.setattr(native, "fixed_solve", lambda *a, **kw: None)  # no warm start, no all-on plan
     c.problem.set(inst)
     r = solvers.solve(c.problem, "DAQP_BNB", 170.0)
     assert r.group == solvers.LIMIT_NO_INCUMBENT and not r.usable
