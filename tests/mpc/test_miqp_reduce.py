@@ -65,3 +65,25 @@ def test_constant_rows_are_reduced_away():
     ref.solve(solver=cp.SCIP)
     assert abs(prob.value - ref.value) <= 1e-6 * max(1.0, abs(ref.value))
 
+
+def _slack_qp(sign):
+    """min (x - 5)^2  s.t.  x + sign * s <= 1,  s >= 0 a free slack without cost."""
+    return QPData(P=sp.csc_matrix(np.diag([2.0, 0.0])), q=np.array([-10.0, 0.0]), offset=25.0,
+                  Aeq=sp.csr_matrix((0, 2)), beq=np.zeros(0), G=sp.csr_matrix(np.array([[1.0, sign]])),
+                  h=np.ones(1), lb=np.array([-np.inf, 0.0]), ub=np.full(2, np.inf), bin_idx=np.zeros(0, int))
+
+
+def test_presolve_plan_depends_on_the_coefficient_signs():
+    """x - s <= 1 with a free slack s >= 0 relaxes the row (dropped, s filled in: x = 5, value 0);
+    x + s <= 1 does not (x = 1, value 16). Same pattern, same infinite sides: only the sign of
+    s's coefficient tells them apart, so a plan cached for one must not be used for the other
+    (regression: the presolve key missed the signs and the second solve dropped its row)."""
+    kept = Reducer()
+    for sign, value, x0 in ((-1.0, 0.0, 5.0), (1.0, 16.0, 1.0), (-1.0, 0.0, 5.0)):
+        qp = _slack_qp(sign)
+        res = solve_miqp(qp, reducer=kept)
+        fresh = solve_miqp(qp, reducer=Reducer())
+        assert res.status == fresh.status == "optimal"
+        assert qp.violation(res.x) < 1e-9, sign
+        assert res.obj == pytest.approx(value, abs=1e-7) and res.x[0] == pytest.approx(x0, abs=1e-7)
+        assert res.obj == pytest.approx(fresh.obj, abs=1e-12)

@@ -32,7 +32,8 @@ PIVOT_THRESHOLD = 0.1
 #: a basis solve with entries beyond this is treated as singular (new pivots are chosen)
 BASIS_SOLUTION_MAX = 1e10
 ROW_NOISE = 1e-13  # entries below this share of their row's largest are cancellation noise
-#: presolve plans kept (per pattern); past this many the cache starts over (bounded memory)
+#: presolve plans kept (per pattern of candidates, infinite sides, rows and signs); the closed
+#: loop revisits a few; past this many the cache starts over (bounded memory)
 PRESOLVE_CACHE_SIZE = 64
 FLAT_CURVATURE = 1e-10  # a diagonal below this share of the median curvature is flat
 NO_COST = 1e-14  # a linear cost below this share of the median curvature is no cost
@@ -375,11 +376,13 @@ class Reducer:
     def _presolve(self, GA, gu, gl, f, flat, lbY, ubY, scale):
         """A flat variable without cost whose rows all relax in one direction is a free slack:
         dropped with its rows, filled in afterwards. Returns (rows dropped, variables kept,
-        fill list of ``Reduced.slack_fill``, dense GA; plan cached per pattern)."""
+        fill list of ``Reduced.slack_fill``, dense GA). The plan depends on the candidates, the
+        infinite sides, the row pattern and the coefficient signs (which direction relaxes):
+        it is cached on all of them."""
         m = GA.shape[0]
         cand = flat & (np.abs(f) <= NO_COST * max(1.0, scale)) & (ubY >= INF)
         pkey = (cand.tobytes(), (gu >= INF).tobytes(), (gl <= -INF).tobytes(), m,
-                hash(GA.indices.tobytes()), hash(GA.indptr.tobytes()))
+                GA.indices.tobytes(), GA.indptr.tobytes(), np.packbits(GA.data > 0).tobytes())
         plan = self._presolve_cache.get(pkey)
         if plan is None:
             plan = self._presolve_plan(GA, gu, gl, cand)
