@@ -5,6 +5,7 @@ own files: test_miqp_reduce.py, test_miqp_perspective.py, test_miqp_softform.py.
 Never trust a status: every returned plan is checked against the constraints here.
 """
 
+import gc
 import warnings
 
 import cvxpy as cp
@@ -245,3 +246,39 @@ def test_compiled_path_checks_its_answer_against_the_standard_form(hmpc8):
     ref = scip_value(hmpc8.problem.problem)
     assert rel(r.objective, ref) < 1e-5
 
+
+def test_a_problems_reducer_goes_with_the_problem():
+    """The solver keeps one Reducer (caches, cost estimates, step-to-step memory) per compiled
+    problem, keyed by the problem's own data object, not by its id(): when the problem is
+    gone its entry is gone (a later problem at the same address cannot inherit it)."""
+    solver = DAQP_BNB()
+    x = cp.Variable(2)
+    n = cp.Variable(1, boolean=True)
+    a = cp.Parameter(value=1.0)
+    for k in range(3):
+        prob = cp.Problem(cp.Minimize(cp.sum_squares(x - a) + n), [x <= 3 * n, x >= -1])
+        prob.solve(solver=solver)
+        assert prob.status == cp.OPTIMAL
+        assert len(solver._reducers) == 1
+        del prob
+        gc.collect()
+        assert len(solver._reducers) == 0, k
+
+
+def test_the_reducer_cache_is_bounded(monkeypatch):
+    """Past REDUCER_CACHE_SIZE live problems the oldest entry is dropped (rebuilt on its next
+    solve, with the same optimum)."""
+    from sumo_eacc.mpc.miqp import cvxpy_solver
+
+    monkeypatch.setattr(cvxpy_solver, "REDUCER_CACHE_SIZE", 2)
+    solver = DAQP_BNB()
+    x = cp.Variable(2)
+    n = cp.Variable(1, boolean=True)
+    probs = [cp.Problem(cp.Minimize(cp.sum_squares(x - k) + n), [x <= 3 * n, x >= -1]) for k in range(3)]
+    values = []
+    for prob in probs:
+        prob.solve(solver=solver)
+        values.append(prob.value)
+        assert len(solver._reducers) <= 2
+    probs[0].solve(solver=solver)
+    assert probs[0].value == pytest.approx(values[0], abs=1e-9) and len(solver._reducers) == 2

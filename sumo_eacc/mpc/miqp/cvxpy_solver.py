@@ -5,6 +5,8 @@
 
 from __future__ import annotations
 
+import weakref
+
 import numpy as np
 
 import cvxpy.settings as s
@@ -17,6 +19,11 @@ from .perspective import PERSPECTIVE_THETA
 from .qpdata import QPData
 from .reduce import Reducer
 from .softform import SOFT_SLACKS
+
+#: problems whose ``Reducer`` (caches, cost estimates, step-to-step memory) one solver instance
+#: keeps; each entry is dropped with its problem's compiled data (weak keys), and past this many
+#: live problems the oldest is dropped (it is rebuilt on its next solve)
+REDUCER_CACHE_SIZE = 64
 
 
 class DAQP_BNB(QpSolver):
@@ -49,7 +56,7 @@ class DAQP_BNB(QpSolver):
         Constructing one changes no process state (OpenBLAS threads are set per solve).
         """
         self.defaults = defaults
-        self._reducers = {}
+        self._reducers = weakref.WeakKeyDictionary()  # compiled problem data -> its Reducer
 
     def __eq__(self, other):
         return isinstance(other, DAQP_BNB) and other.defaults == self.defaults
@@ -97,11 +104,17 @@ class DAQP_BNB(QpSolver):
                           blas_threads=opts.get("blas_threads", BLAS_THREADS))
 
     def _reducer_for(self, param_prog):
-        """The ``Reducer`` of one compiled problem (CVXPY's parameterized program)."""
-        key = id(param_prog) if param_prog is not None else None
-        red = self._reducers.get(key)
+        """The ``Reducer`` of one compiled problem (CVXPY's parameterized program, the same
+        object for every solve of a problem). Keyed by the object itself, weakly: an entry
+        goes with its problem, and a new problem can never inherit a dead one's caches (as
+        with a key by ``id()``, which CPython reuses). Without such data: a fresh one."""
+        if param_prog is None:
+            return Reducer()
+        red = self._reducers.get(param_prog)
         if red is None:
-            red = self._reducers[key] = Reducer()
+            if len(self._reducers) >= REDUCER_CACHE_SIZE:
+                del self._reducers[next(iter(self._reducers.keys()))]  # the oldest live one
+            red = self._reducers[param_prog] = Reducer()
         return red
 
     def invert(self, res: MIQPResult, inverse_data):
