@@ -292,4 +292,3 @@ def closed_loop_instances(fam: EaccFamily, scen: Scenario, solve, count):
         v = v_new
         if stop and s0 < 0.5 and v < 0.05:
             scen.stop_at = None  # served the stop
-

@@ -246,4 +246,3 @@ def perspective_shift(H, f, squares, t, theta=1.0):
     np.add.at(M, bz, c[:, None] * A)  # rows bz: sum of c_i a_i'
     H -= M + M.T
     return 0.5 * (H + H.T), f
-

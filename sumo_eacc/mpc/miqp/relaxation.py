@@ -146,4 +146,3 @@ def binary_envelope(H, f, A, gu, gl, lb, ub, flat, bp, scale):
     ub = np.concatenate([ub, np.ones(k)])
     flat = np.concatenate([flat, np.ones(k, bool)])
     return Hn, fn, An, gu, gl, lb, ub, flat, k
-

@@ -155,4 +155,3 @@ def daqp_soft(form: SoftForm, sense_cols, settings):
     info["setup_time"] = setup_s
     z = form.expand(np.asarray(zs, float)) if zs is not None else None
     return z, fv, flag, info
-
