@@ -67,6 +67,30 @@ class Recorder:
         return normalize_trace(df)
 
 
+def trace_row(st, role: str, engine_on: bool, cmd, mode: str, applied: float, reason: str,
+              safe_gap: float) -> dict:
+    """One trace row from the sensed values ``st`` (``observe.Sensed``) and the command ``cmd``
+    (``mpc.observation.Command`` or None) of a step; the event columns are added by the caller."""
+    nan = float("nan")
+    return {
+        "time_s": st.time_s, "vehicle_id": st.vehicle_id, "role": role, "edge": st.edge,
+        "lane_pos_m": st.lane_pos_m, "distance_m": st.distance_m, "speed_mps": st.speed_mps,
+        "accel_mps2": st.accel_mps2, "grade_rad": st.grade_rad, "speed_limit_mps": st.speed_limit_mps,
+        "traction_N": nan, "brake_N": nan, "engine_on": engine_on, "gear": -1, "fuel_g_s": nan,
+        "fuel_hbefa_g_s": st.fuel_hbefa_g_s,
+        "leader_id": st.leader_id, "leader_gap_m": st.leader_gap_m, "leader_speed_mps": st.leader_speed_mps,
+        "v_ref_mps": cmd.v_ref_mps if cmd else nan, "mode": mode,
+        "next_tls": st.next_tls, "next_tls_state": st.next_tls_state,
+        "next_tls_distance_m": st.next_tls_distance_m, "stop_id": st.stop_id,
+        "dwell_remaining_s": st.dwell_remaining_s,
+        "cmd_speed_mps": cmd.speed_mps if cmd else nan, "applied_speed_mps": applied,
+        "supervisor": reason, "solve_ms": cmd.solve_ms if cmd else nan,
+        "solver_status": cmd.status if cmd else "", "fallback_level": cmd.fallback_level if cmd else 0,
+        "safe_gap_m": safe_gap,
+        "route_length_m": nan, "stops_planned": 0, "stop_distance_m": nan, "ev_arrived": 0,
+    }
+
+
 _STR_COLS = ("vehicle_id", "role", "edge", "leader_id", "mode", "next_tls", "next_tls_state",
              "stop_id", "supervisor", "solver_status", "ev_stop_served", "ev_stop_missed")
 _INT_COLS = ("gear", "fallback_level", "ev_collision", "ev_red_light", "ev_stop_at_red",
