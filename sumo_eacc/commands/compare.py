@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..cosim.peers import CONTROLLERS, DEFAULT_COMPARE
+from ..studies.registry import CONTROLLERS, DEFAULT_COMPARE, HORIZON_RANGE
 from ..errors import InputError
 
 
@@ -31,21 +31,20 @@ def add_arguments(parser):
 
 def main(args) -> int:
     from ..studies.compare import markdown_table, parse_controllers, run_compare
-    from .run import KNOWN_SOLVERS, PREDICTIONS, _number
+    from ..studies.registry import PREDICTIONS, check_solver
+    from ..studies.runner import fuel_accounting, number
 
     controllers = parse_controllers(args.controllers)
-    horizon = _number("--horizon", args.horizon, int, lo=2, hi=60)
-    until = _number("--until", args.until, float, lo=0, hi=1e6, lo_open=True)
-    workers = _number("--workers", args.workers, int, lo=1, hi=64)
+    horizon = number("--horizon", args.horizon, int, lo=HORIZON_RANGE[0], hi=HORIZON_RANGE[1])
+    until = number("--until", args.until, float, lo=0, hi=1e6, lo_open=True)
+    workers = number("--workers", args.workers, int, lo=1, hi=64)
     if args.prediction is not None and args.prediction not in PREDICTIONS:
         raise InputError(f"unknown prediction {args.prediction!r}; choose from {', '.join(PREDICTIONS)}")
-    if args.solver is not None and args.solver.upper() not in {s.upper() for s in KNOWN_SOLVERS}:
-        raise InputError(f"unknown solver {args.solver!r}; choose from {', '.join(KNOWN_SOLVERS)}")
+    check_solver(args.solver)
     ref = args.reference.lower() if args.reference else None
     if ref is not None and ref not in controllers:
         raise InputError(f"--reference {args.reference!r} is not among --controllers {','.join(controllers)}")
-    if args.start_stop is not None and args.start_stop not in ("off", "on"):
-        raise InputError(f"--start-stop must be off or on, got {args.start_stop!r}")
+    fuel_accounting(args.start_stop)   # the policy names of bus.fuel (one rule with run)
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         raise InputError(f"--out {out} exists and is not a folder")

@@ -44,16 +44,12 @@ def caveats(res: dict, quick: bool, until) -> list[str]:
 
 def main(args) -> int:
     from ..studies.paper import reproduce, summary_lines
-    from .run import KNOWN_SOLVERS, _number
+    from ..studies.registry import check_solver
+    from ..studies.runner import number
 
-    workers = _number("--workers", args.workers, int, lo=1, hi=64)
-    until = _number("--until", args.until, float, lo=0, hi=1e6, lo_open=True)
-    solver = args.solver
-    if solver is not None:
-        match = [s for s in KNOWN_SOLVERS if s.upper() == solver.upper() and s != "default"]
-        if not match:
-            raise InputError(f"unknown solver {solver!r}; choose from {', '.join(s for s in KNOWN_SOLVERS if s != 'default')}")
-        solver = match[0]
+    workers = number("--workers", args.workers, int, lo=1, hi=64)
+    until = number("--until", args.until, float, lo=0, hi=1e6, lo_open=True)
+    solver = check_solver(args.solver)
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         raise InputError(f"--out {out} exists and is not a folder")

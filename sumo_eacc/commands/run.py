@@ -7,16 +7,10 @@ SCENARIO is a scenario folder (with scenario.toml), a network name under ``netwo
 
 from __future__ import annotations
 
-import math
 import sys
-from pathlib import Path
 
 from ..errors import InputError
-
-from ..cosim.peers import CONTROLLERS, PEERS, is_peer  # the one registry of controller names
-PREDICTIONS = ("pmpc", "ftmpc", "constant-accel")
-KNOWN_SOLVERS = ("default", "DAQP_BNB", "GUROBI", "SCIP", "CLARABEL", "OSQP", "DAQP", "HIGHS", "ECOS")
-MAX_HORIZON = 60
+from ..studies.registry import CONTROLLERS, PEERS, PREDICTIONS, is_peer  # noqa: F401 - the one registry
 
 
 def add_arguments(parser):
@@ -75,155 +69,21 @@ def add_arguments(parser):
     parser.add_argument("--quiet", action="store_true", help="no progress bar, no table")
 
 
-def _number(name: str, text, kind=float, lo=None, hi=None, lo_open=False):
-    if text is None:
-        return None
-    try:
-        value = kind(text)
-    except (TypeError, ValueError):
-        raise InputError(f"{name} must be {'an integer' if kind is int else 'a number'}, got {text!r}") from None
-    if isinstance(value, float) and not math.isfinite(value):
-        raise InputError(f"{name} must be finite, got {text!r}")
-    if lo is not None and (value <= lo if lo_open else value < lo):
-        raise InputError(f"{name} must be {'>' if lo_open else '>='} {lo}, got {text}")
-    if hi is not None and value > hi:
-        raise InputError(f"{name} must be <= {hi}, got {text}")
-    return value
+def request(args):
+    """The ``RunRequest`` of the command line (validated there: one-line InputError)."""
+    from ..cosim.sumo_command import split_sumo_args
+    from ..studies.runner import RunRequest
 
-
-def validate(args) -> dict:
-    """All option checks, before anything is loaded or started. Returns normalized values."""
-    ctrl = str(args.controller).lower()
-    if ctrl not in CONTROLLERS:
-        raise InputError(f"unknown controller {args.controller!r}; choose from {', '.join(CONTROLLERS)}")
-    horizon = _number("--horizon", args.horizon, int, lo=1)
-    if horizon is not None and horizon > MAX_HORIZON:
-        raise InputError(f"--horizon {horizon} is absurd (max {MAX_HORIZON} steps = {MAX_HORIZON * 0.2:g} s)")
-    if horizon is not None and horizon < 2:
-        raise InputError(f"--horizon must be at least 2, got {horizon}")
-    pred = args.prediction
-    if pred is not None and pred not in PREDICTIONS:
-        raise InputError(f"unknown prediction {pred!r}; choose from {', '.join(PREDICTIONS)}")
-    solver = args.solver
-    if solver is not None:
-        if solver.upper() not in {s.upper() for s in KNOWN_SOLVERS}:
-            raise InputError(f"unknown solver {solver!r}; choose from {', '.join(KNOWN_SOLVERS)}")
-    tl = _number("--solver-time-limit-ms", args.solver_time_limit_ms, float, lo=0, hi=600_000, lo_open=True)
-    until = _number("--until", args.until, float, lo=0, hi=1e6, lo_open=True)
-    seed = _number("--seed", args.seed, int, lo=0, hi=2**31 - 1)
-    if args.trace_format not in ("parquet", "csv"):
-        raise InputError(f"unknown trace format {args.trace_format!r}; choose parquet or csv")
-    from ..scenario import parse_buses
-
-    buses_all, bus_lines = parse_buses(args.buses)
-    sumo = sumo_options(args, until)
-    if is_peer(ctrl):
-        for name, val in (("--horizon", horizon), ("--prediction", pred), ("--solver", solver),
-                          ("--solver-time-limit-ms", tl), ("--realtime", getattr(args, "realtime", False) or None)):
-            if val is not None:
-                raise InputError(f"{name} has no meaning for the '{ctrl}' peer (SUMO drives the bus)")
-    accounting = fuel_accounting(getattr(args, "start_stop", None), getattr(args, "fuel_cutoff", None),
-                                 getattr(args, "restart_fuel_g", None))
-    mass = _number("--mass-kg", getattr(args, "mass_kg", None), float, lo=1000, hi=60_000)
-    bus_params = None
-    if mass is not None:
-        from ..bus.params import BusParams
-
-        bus_params = BusParams().with_mass(mass)
-    return dict(controller=ctrl, horizon=horizon, prediction=pred, solver=solver, time_limit_ms=tl,
-                until=until, seed=seed, bus_params=bus_params, realtime=bool(getattr(args, "realtime", False)),
-                accounting=accounting,
-                buses_all=buses_all, bus_lines=bus_lines, **sumo)
-
-
-def sumo_options(args, until) -> dict:
-    """--begin, --sumo-args (and what follows --), --sumo-output, --gui: checked before anything
-    starts (``cosim.sumo_command``)."""
-    from ..cosim import sumo_command as sc
-
-    begin = _number("--begin", getattr(args, "begin", None), float, lo=0, hi=1e6)
-    if begin is not None and until is not None and begin >= until:
-        raise InputError(f"--begin {begin:g} must be before --until {until:g}")
-    tokens = sc.split_sumo_args(getattr(args, "sumo_args", None), getattr(args, "sumo_trailing", ()))
-    sc.check_user_args(tokens)
-    outputs = sc.parse_outputs(getattr(args, "sumo_output", None))
-    fmt = str(getattr(args, "sumo_output_format", "parquet") or "parquet").lower()
-    if fmt not in sc.OUTPUT_FORMATS:
-        raise InputError(f"--sumo-output-format must be one of {', '.join(sc.OUTPUT_FORMATS)}, got {fmt!r}")
-    if getattr(args, "gui", False):
-        sc.check_display()
-    return dict(begin=begin, sumo_args=tuple(tokens), sumo_outputs=outputs, sumo_output_format=fmt)
-
-
-def fuel_accounting(start_stop, fuel_cutoff, restart_fuel_g=None):
-    """The run's ``FuelAccounting`` from the --start-stop / --fuel-cutoff / --restart-fuel-g texts
-    (None: defaults)."""
-    from ..bus.fuel import START_STOP_POLICIES, FuelAccounting
-
-    kw = {}
-    if start_stop is not None:
-        if str(start_stop).lower() not in START_STOP_POLICIES:
-            raise InputError(f"--start-stop must be one of {', '.join(START_STOP_POLICIES)}, got {start_stop!r}")
-        kw["start_stop"] = str(start_stop).lower()
-    if fuel_cutoff is not None and str(fuel_cutoff).lower() != "none":
-        kw["fuel_cutoff_above_rpm"] = _number("--fuel-cutoff", fuel_cutoff, float, lo=0, hi=10_000)
-    if restart_fuel_g is not None:
-        kw["restart_fuel_g"] = _number("--restart-fuel-g", restart_fuel_g, float, lo=0, hi=100)
-    return FuelAccounting(**kw)
-
-
-def scenario_accounting(accounting, cli_start_stop, scenario):
-    """The command line's accounting, with the scenario's ``[controller] start_stop`` where the
-    command line does not set it: one policy for the controller's model and every vehicle's fuel."""
-    import dataclasses
-
-    from ..bus.fuel import FuelAccounting
-
-    wanted = (scenario.controller_overrides or {}).get("start_stop")
-    if cli_start_stop is None and wanted is not None:
-        return FuelAccounting(**{**dataclasses.asdict(accounting), "start_stop": wanted})
-    return accounting
-
-
-def controller_factory(ctrl: str, horizon, prediction, solver, time_limit_ms, overrides: dict, bus_params=None,
-                       realtime: bool = False):
-    """A factory ``vehicle_id -> controller`` (MPC settings built and validated once).
-
-    ``bus_params`` (a ``BusParams``) sets the bus the MPC plans with; None = the defaults.
-    ``realtime``: real-time mode (``MPCSettings.realtime``); default deterministic.
-    """
-    if is_peer(ctrl):
-        from ..cosim.peers import make_peer
-
-        make_peer(ctrl)
-        return (lambda vid: make_peer(ctrl)), None
-    from ..mpc import controller as mpc_controller
-    from ..mpc.settings import MPCSettings
-
-    kw = dict(overrides)
-    kw["formulation"] = ctrl
-    if horizon is not None:
-        kw["horizon"] = horizon
-    if prediction is not None:
-        kw["prediction"] = prediction
-    if solver is not None:
-        kw["solver"] = solver
-    if time_limit_ms is not None:
-        kw["solver_time_limit_ms"] = time_limit_ms
-    if realtime:
-        kw["realtime"] = True
-    settings = MPCSettings().replace(**kw)
-    cls = getattr(mpc_controller, "MPCController", None)
-    if cls is None:  # pragma: no cover - older layout: one class per formulation
-        cls = mpc_controller.HMPCController if ctrl == "hmpc" else mpc_controller.BaselineController
-    from ..bus.model import load_bus_model
-
-    model = load_bus_model(bus_params)
-    first = [cls(settings, bus_model=model)]  # built now: a bad solver is an input error before SUMO starts
-
-    def factory(vid):
-        return first.pop() if first else cls(settings, bus_model=model)
-    return factory, settings
+    command = "sumo-eacc run " + " ".join(sys.argv[2:]) if len(sys.argv) > 2 else "sumo-eacc run"
+    return RunRequest(
+        scenario=args.scenario, controller=args.controller, horizon=args.horizon, prediction=args.prediction,
+        solver=args.solver, solver_time_limit_ms=args.solver_time_limit_ms, realtime=bool(args.realtime),
+        until_s=args.until, seed=args.seed, trace_format=args.trace_format, bus=args.bus, buses=args.buses,
+        begin_s=args.begin, sumo_args=tuple(split_sumo_args(args.sumo_args, getattr(args, "sumo_trailing", ()))),
+        sumo_outputs=args.sumo_output, sumo_output_format=args.sumo_output_format, gui=args.gui,
+        start_stop=args.start_stop, fuel_cutoff=args.fuel_cutoff, restart_fuel_g=args.restart_fuel_g,
+        spat=args.spat, mass_kg=args.mass_kg, out_dir=args.out, progress=not args.quiet,
+        sumo_warnings=getattr(args, "verbose", 0) > 0, command=command)
 
 
 def _fmt(v, unit="", nd=2):
@@ -316,56 +176,21 @@ def summary_table(s: dict) -> str:
 
 
 def main(args) -> int:
-    v = validate(args)
-    from ..cosim.driver import RunOptions, run_simulation
-    from ..scenario import load_scenario
+    from ..studies.runner import run_one
 
-    scenario = load_scenario(args.scenario, bus=args.bus, buses_all=v["buses_all"], bus_lines=v["bus_lines"])
-    accounting = scenario_accounting(v["accounting"], getattr(args, "start_stop", None), scenario)
-    overrides = ({**scenario.controller_overrides, "start_stop": accounting.start_stop,
-                  "restart_fuel_g": accounting.restart_fuel_g}
-                 if v["controller"] in ("hmpc", "baseline") else {})
-    if getattr(args, "spat", None) is not None:
-        if v["controller"] != "hmpc":
-            raise InputError("--spat applies to the hmpc controller only (the baseline knows only the current phase)")
-        if args.spat not in ("full", "current"):
-            raise InputError(f"--spat must be 'full' or 'current', got {args.spat!r}")
-        overrides["spat"] = args.spat
-    factory, settings = controller_factory(v["controller"], v["horizon"], v["prediction"], v["solver"],
-                                           v["time_limit_ms"], overrides,
-                                           bus_params=v["bus_params"], realtime=v["realtime"])
-    h = settings.horizon if settings is not None else 0
-    out = Path(args.out) if args.out else Path("out") / f"{scenario.name}-{v['controller']}-N{h}"
-    blocker = next((q for q in (out, *out.parents) if q.exists()), None)
-    if blocker is not None and not blocker.is_dir():  # found now, not after the whole simulation
-        raise InputError(f"--out {out}: {blocker} exists and is not a folder")
-    _say_before_start(args, v, scenario, out)
-    prediction = settings.prediction if settings is not None else None
-    run_config = {
-        "command": "sumo-eacc run " + " ".join(sys.argv[2:]) if len(sys.argv) > 2 else "sumo-eacc run",
-        "controller_name": v["controller"], "horizon": h, "solver_requested": v["solver"],
-        "solver_time_limit_ms": v["time_limit_ms"], "settings": settings.to_dict() if settings else None,
-        "mass_kg": v["bus_params"].mass_kg if v["bus_params"] is not None else None,
-    }
-    opts = RunOptions(until_s=v["until"], seed=v["seed"], prediction=prediction, gui=args.gui,
-                      progress=not args.quiet, out_dir=out,
-                      trace_format=args.trace_format, run_config=run_config, bus_params=v["bus_params"],
-                      fuel_accounting=accounting, begin_s=v["begin"], sumo_args=v["sumo_args"],
-                      sumo_outputs=v["sumo_outputs"], sumo_output_format=v["sumo_output_format"],
-                      sumo_warnings=getattr(args, "verbose", 0) > 0)
-    result = run_simulation(scenario, factory, opts)
-    _drop_stale(out, result.files)
+    result = run_one(request(args), before_start=_say_before_start)
+    out, sim = result.out_dir, result.sim
     if not args.quiet:
-        for n in result.notes:
+        for n in sim.notes:
             print(f"note: {n.splitlines()[0]}", file=sys.stderr)
-        print(summary_table(result.summary))
+        print(summary_table(sim.summary))
         from ..cosim.liveness import warnings
 
-        for w in warnings(result.summary):
+        for w in warnings(sim.summary):
             print(w)
-        print(f"results: {out}/ ({', '.join(sorted(result.files))}); {result.steps} steps, "
-              f"{result.wall_s:.1f} s wall, loop {result.loop_steps_per_s:.0f} steps/s")
-    if getattr(args, "plot", False):
+        print(f"results: {out}/ ({', '.join(sorted(sim.files))}); {sim.steps} steps, "
+              f"{sim.wall_s:.1f} s wall, loop {sim.loop_steps_per_s:.0f} steps/s")
+    if args.plot:
         from .plot import plot_folder
 
         figs = plot_folder(out)
@@ -373,64 +198,45 @@ def main(args) -> int:
     return 0
 
 
-def _say_before_start(args, v: dict, scenario, out: Path) -> None:
-    """What the user should know before the run: a non-bus --bus, an earlier run being replaced,
-    the SUMO settings sumo-eacc chooses."""
+def _say_before_start(prep) -> None:
+    """What the user should know before the run (``runner.run_one``'s ``before_start``): a non-bus
+    --bus, an earlier run being replaced, the SUMO settings sumo-eacc chooses."""
     from .. import console
     from ..cosim import sumo_command
 
-    bus = getattr(args, "bus", None)
-    d = (scenario.vehicles or {}).get(bus) if bus else None
+    r, scenario, out = prep.request, prep.scenario, prep.out_dir
+    d = (scenario.vehicles or {}).get(r.bus) if r.bus else None
     if d is not None:
         vclasses = tuple(d.get("vclasses") or (d.get("vclass"),))
         if "bus" not in vclasses:
             from ..bus.params import BusParams
 
-            mass = (v["bus_params"] or BusParams()).mass_kg
-            console.warn(f"--bus {bus} is of vClass {'/'.join(str(c) for c in vclasses)}, not a bus: it is driven "
+            mass = (r.bus_params or BusParams()).mass_kg
+            console.warn(f"--bus {r.bus} is of vClass {'/'.join(str(c) for c in vclasses)}, not a bus: it is driven "
                          f"and its fuel counted as the {mass:.0f} kg city bus (--mass-kg to change) with the bus's "
                          "HBEFA4 emission class")
-    if v["begin"] is not None:   # SUMO does not insert vehicles that depart before --begin
+    if r.begin_s is not None:   # SUMO does not insert vehicles that depart before --begin
         def depart(vid):
             return float(((scenario.vehicles or {}).get(vid) or {}).get("depart", float("nan")))
-        early = [b for b in scenario.bus_ids if depart(b) < v["begin"]]
+        early = [b for b in scenario.bus_ids if depart(b) < r.begin_s]
         if early:
-            raise InputError(f"--begin {v['begin']:g}: bus {early[0]} departs at {depart(early[0]):g} s, before the "
+            raise InputError(f"--begin {r.begin_s:g}: bus {early[0]} departs at {depart(early[0]):g} s, before the "
                              "begin, and SUMO would not insert it")
-        if scenario.lead_id and depart(scenario.lead_id) < v["begin"]:
-            console.warn(f"--begin {v['begin']:g}: the lead {scenario.lead_id} departs at "
+        if scenario.lead_id and depart(scenario.lead_id) < r.begin_s:
+            console.warn(f"--begin {r.begin_s:g}: the lead {scenario.lead_id} departs at "
                          f"{depart(scenario.lead_id):g} s and is not inserted by SUMO: the bus drives without it")
     if (out / "summary.json").is_file():
         console.say(f"note: {out}/ holds an earlier run; this run replaces it when it completes (until then, "
                      "and if it is interrupted, the earlier results stay complete)")
     peer = None
-    if is_peer(v["controller"]):
+    if is_peer(r.controller):
         from ..cosim.peers import make_peer
 
-        peer = make_peer(v["controller"])
-    until = v["until"] if v["until"] is not None else scenario.until_s
-    cmd = sumo_command.build(scenario, until_s=until, seed=v["seed"], begin_s=v["begin"], gui=args.gui,
-                             user_args=v["sumo_args"], peer=peer, bus_ids=scenario.sumo_bus_ids(until),
-                             outputs=v["sumo_outputs"], output_format=v["sumo_output_format"], out_dir=out,
-                             show_warnings=getattr(args, "verbose", 0) > 0)
+        peer = make_peer(r.controller)
+    until = r.until_s if r.until_s is not None else scenario.until_s
+    cmd = sumo_command.build(scenario, until_s=until, seed=r.seed, begin_s=r.begin_s, gui=r.gui,
+                             user_args=r.sumo_args, peer=peer, bus_ids=scenario.sumo_bus_ids(until),
+                             outputs=r.sumo_outputs, output_format=r.sumo_output_format, out_dir=out,
+                             show_warnings=r.sumo_warnings)
     cmd.cleanup()
     console.say(sumo_command.describe(cmd))
-
-
-#: files of a run folder that belong to one run (removed when a rerun did not write them again)
-_RUN_FILES = ("notes.txt",) + tuple(f"{k}.{x}" for k in ("fcd", "emission", "tripinfo") for x in ("parquet", "csv", "xml"))
-
-
-def _drop_stale(out: Path, written: dict) -> None:
-    """A rerun replaces the earlier run: its files this run did not write again go, and so do its
-    figures (``--plot`` draws them anew)."""
-    import shutil
-
-    names = {Path(p).name for p in written.values()} | set(written)
-    for name in _RUN_FILES:
-        p = out / name
-        if name not in names and p.is_file():
-            p.unlink()
-    plots = out / "plots"
-    if plots.is_dir() and all(f.is_dir() or f.suffix == ".png" for f in plots.rglob("*")):
-        shutil.rmtree(plots, ignore_errors=True)

@@ -40,7 +40,7 @@ from ..errors import InputError
 from ..provenance import atomic_write, write_json
 from .savings import decompose, fuel_savings_pct, incomplete_reason, relative_diff_pct
 
-from ..cosim.peers import CONTROLLERS, PEERS  # the one registry of controller names (peers: SUMO drives)
+from .registry import CONTROLLERS, PEERS  # the one registry of controller names (peers: SUMO drives)
 
 
 # ------------------------------------------------------------------------------------- runs

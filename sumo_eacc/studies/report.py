@@ -21,10 +21,10 @@ import json
 import math
 from pathlib import Path
 
-from ..cosim.peers import PEERS  # the one registry of controller names
+from .registry import MPC_CONTROLLERS, PEERS  # the one registry of controller names
 from ..errors import InputError
 from ..provenance import atomic_write
-from .sweep import read_results
+from .sweep.results import read_results
 
 FIG_DPI = 130
 
@@ -41,7 +41,7 @@ def _group(row) -> str:
 
 
 def _order(groups) -> list[str]:
-    rank = {**{p: i for i, p in enumerate(PEERS)}, "baseline": len(PEERS), "hmpc": len(PEERS) + 1}
+    rank = {**{p: i for i, p in enumerate(PEERS)}, **{c: len(PEERS) + i for i, c in enumerate(reversed(MPC_CONTROLLERS))}}
 
     def key(g: str):
         name, _, n = g.partition(" N=")
