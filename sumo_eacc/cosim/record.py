@@ -10,6 +10,8 @@ therefore ``sum(fuel_g_s) * step_length``. ``role`` is ``bus`` (controlled or pe
 Liveness columns (``cosim.liveness``): ``route_length_m`` and ``stops_planned`` (constant per bus,
 read at departure), ``stop_distance_m`` (front to the next stop's serving point, <= 0 inside it),
 ``ev_arrived`` (1 on a bus's last row when it left by arriving at the end of its route).
+Junctions (``cosim.junction``): ``junction_stop_m`` (front to where the bus must halt for a foe
+in a conflict area or a blocked exit; NaN: none) and ``junction_reason`` (``foe``/``exit``).
 
 ``summarize(trace, config)`` needs only the trace and the run config, so a trace alone can be
 re-summarized. ``write_results`` writes ``trace.parquet`` (or ``.csv``) and ``summary.json``
@@ -41,6 +43,7 @@ TRACE_COLUMNS = (
     "next_tls", "next_tls_state", "next_tls_distance_m", "stop_id", "dwell_remaining_s",
     "cmd_speed_mps", "applied_speed_mps", "supervisor", "solve_ms", "solver_status",
     "fallback_level", "safe_gap_m", "route_length_m", "stops_planned", "stop_distance_m", "ev_arrived",
+    "junction_stop_m", "junction_reason",
 ) + EVENT_COLUMNS
 
 DIESEL_DENSITY_G_PER_L = 832.0
@@ -88,11 +91,13 @@ def trace_row(st, role: str, engine_on: bool, cmd, mode: str, applied: float, re
         "solver_status": cmd.status if cmd else "", "fallback_level": cmd.fallback_level if cmd else 0,
         "safe_gap_m": safe_gap,
         "route_length_m": nan, "stops_planned": 0, "stop_distance_m": nan, "ev_arrived": 0,
+        # cosim.junction (via observe): where the bus must halt for a junction, and why
+        "junction_stop_m": getattr(st, "junction_stop_m", nan), "junction_reason": getattr(st, "junction_reason", ""),
     }
 
 
 _STR_COLS = ("vehicle_id", "role", "edge", "leader_id", "mode", "next_tls", "next_tls_state",
-             "stop_id", "supervisor", "solver_status", "ev_stop_served", "ev_stop_missed")
+             "stop_id", "supervisor", "solver_status", "ev_stop_served", "ev_stop_missed", "junction_reason")
 _INT_COLS = ("gear", "fallback_level", "ev_collision", "ev_red_light", "ev_stop_at_red",
              "ev_emergency_brake", "ev_sumo_override", "ev_teleport", "ev_vanished", "ev_cut_in",
              "ev_leader_vanished", "ev_program_change", "stops_planned", "ev_arrived")

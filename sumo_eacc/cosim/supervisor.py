@@ -11,7 +11,10 @@ to every command of a controlled bus before ``setSpeed`` (``Supervisor.clamp``):
 3. red/amber: once a light ahead is non-green and, at some moment of that non-green interval,
    ``spat.could_stop(d, v, COMFORT_DECEL_MPS2)`` held (the amber rule the red-light monitor
    uses), v' is capped so the bus can still stop ``LINE_MARGIN_M`` before the line with b; a bus
-   caught in the dilemma zone is never forced to brake.
+   caught in the dilemma zone is never forced to brake;
+4. junction: where ``observe`` reports a point the bus must not pass (``Sensed.junction_stop_m``
+   from ``cosim.junction``: a foe in a conflict area ahead, a blocked exit), v' is capped so the
+   bus can still stop ``LINE_MARGIN_M`` before it with b.
 
 Rules after the gap rule are ``Supervisor.rules``: callables ``rule(st, v_now, dt) -> (cap_mps,
 reason)`` (``math.inf`` when the rule has nothing to say); the first rule that binds names the
@@ -97,7 +100,7 @@ class Supervisor:
         self._must_stop = False
         self._last_d = None
         #: the rules after the gap rule, in order (see module doc)
-        self.rules: list = [self._light_cap]
+        self.rules: list = [self._light_cap, self._junction_cap]
 
     def clamp(self, st, v_cmd: float, dt: float) -> tuple[float, str]:
         reason = ""
@@ -140,6 +143,15 @@ class Supervisor:
         if not self._must_stop:
             return math.inf, ""
         return v_stop(st.next_tls_distance_m - LINE_MARGIN_M, self.b, dt, v), "red"
+
+
+    def _junction_cap(self, st, v: float, dt: float) -> tuple[float, str]:
+        # cosim.junction (via observe): a foe in a conflict area ahead or a blocked junction exit;
+        # the bus must be able to stop LINE_MARGIN_M before the point (NaN: nothing to respect)
+        d = getattr(st, "junction_stop_m", math.nan)
+        if not math.isfinite(d):
+            return math.inf, ""
+        return v_stop(d - LINE_MARGIN_M, self.b, dt, v), "junction"
 
 
 def leader_decel_fn(sim):
