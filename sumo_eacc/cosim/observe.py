@@ -18,6 +18,11 @@ Conventions
 * ``dwell_remaining_s`` while SUMO holds the bus at a stop: StopData.duration (SUMO counts it
   down while the bus stands; measured), or ``until - now`` when later.
 * Lights come from ``cosim.spat_reader.lights_ahead`` (full SPaT windows).
+* Junctions (``cosim.junction``, issue 20): where the front must halt for a foe in a conflict
+  area ahead or before a junction whose exit is blocked is ``Sensed.junction_stop_m`` (NaN: none;
+  the reason and the vehicle beside it), and reaches the controller as a red light of kind
+  ``junction`` at that distance among ``Observation.lights`` (``ObserverConfig.junction_guard``
+  False: not read, as before issue 20).
 """
 
 from __future__ import annotations
@@ -28,6 +33,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..mpc.observation import BusStopAhead, LeaderObs, Observation
+from .junction import JunctionGuard, JunctionStop
 
 try:  # the SPaT reader (issue 3); a minimal current-phase fallback otherwise
     from .spat_reader import SpatReader
@@ -75,6 +81,10 @@ class Sensed:
     min_gap_m: float = 2.5
     length_m: float = 12.0
     fuel_hbefa_g_s: float = float("nan")  # SUMO's getFuelConsumption (HBEFA4), g/s
+    junction_stop_m: float = float("nan")  # front -> where it must halt for a junction (cosim.junction)
+    junction_reason: str = ""              # "foe" | "exit" | ""
+    junction_vehicle: str = ""             # the foe in the conflict area / the exit's blocker
+    junction_id: str = ""
 
 
 @dataclass
@@ -197,6 +207,7 @@ class ObserverConfig:
     lights_range_m: float = 1000.0
     future_steps: int = 0            # > 0: fill LeaderObs.future_speed_mps for the replayed lead
     dt_s: float = 0.2
+    junction_guard: bool = True      # read junction foes / blocked exits (cosim.junction)
 
 
 class Observer:
@@ -216,6 +227,8 @@ class Observer:
         self._route_key: tuple[str, ...] | None = None
         self._profile: RouteProfile | None = None
         self._odo0 = float(sim.vehicle.getDistance(veh_id))
+        self.junction = (JunctionGuard(sim, veh_id, self.length, self.min_gap, self.cfg.dt_s)
+                         if self.cfg.junction_guard else None)
 
     # -- route -----------------------------------------------------------------------------
     def _route(self) -> RouteProfile:
@@ -284,6 +297,11 @@ class Observer:
             else:
                 d_end = V.getDrivingDistance(v, s.lane.rsplit("_", 1)[0], float(s.endPos))
                 st.stop_dist_to_end_m = float(d_end) if d_end > INVALID else float("nan")
+        if self.junction is not None:
+            js = self.junction.stop(lane, lane_pos, speed)
+            if js is not None:
+                st.junction_stop_m, st.junction_reason = js.distance_m, js.reason
+                st.junction_vehicle, st.junction_id = js.vehicle_id, js.junction_id
         return st
 
     def observe(self, now_s: float, st: Sensed | None = None) -> tuple[Observation, Sensed]:
@@ -315,6 +333,10 @@ class Observer:
             lights = self.spat.lights_ahead(self.veh, now_s, self.cfg.lights_range_m)
         else:
             lights = _fallback_lights(self.sim, self.veh, now_s, self.cfg.lights_range_m)
+        if math.isfinite(st.junction_stop_m):
+            # first among equals: at a light's own line the junction's stop is the one to keep
+            js = JunctionStop(st.junction_stop_m, st.junction_reason, st.junction_vehicle, st.junction_id)
+            lights = tuple(sorted((js.as_light(),) + tuple(lights), key=lambda light: light.distance_m))
         obs = Observation(
             time_s=now_s, speed_mps=st.speed_mps, accel_mps2=st.accel_mps2,
             profile_distance_m=d, profile_grade_rad=g, profile_speed_limit_mps=lim,

@@ -20,7 +20,7 @@ while "bus" not in t.vehicle.getIDList():
     t.simulationStep()
 cache = NetworkCache(t)
 ob = Observer(t, "bus", cache, ObserverConfig(sensor_range_m=100.0), spat=make_spat(t))
-out = {"leader": [], "stop": [], "grade_nonzero": False, "limit_min": 99.0, "tls": []}
+out = {"leader": [], "stop": [], "grade_nonzero": False, "limit_min": 99.0, "tls": [], "junction": []}
 spent, n = 0.0, 0
 while t.simulation.getTime() < 500:
     t.simulationStep()
@@ -45,8 +45,16 @@ while t.simulation.getTime() < 500:
         out["grade_nonzero"] = True
     out["limit_min"] = min(out["limit_min"], float(obs.profile_speed_limit_mps.min()))
     nt = t.vehicle.getNextTLS("bus")
-    if obs.lights and nt:
-        out["tls"].append([obs.lights[0].tls_id, nt[0][0], obs.lights[0].distance_m, nt[0][2]])
+    tls = [light for light in obs.lights if light.kind == "tls"]
+    if tls and nt:
+        out["tls"].append([tls[0].tls_id, nt[0][0], tls[0].distance_m, nt[0][2]])
+    # a junction stop (cosim.junction) is one red light of kind "junction" at Sensed's distance
+    js = [light for light in obs.lights if light.kind == "junction"]
+    if math.isfinite(st.junction_stop_m):
+        out["junction"].append([len(js), js[0].distance_m if js else None, st.junction_stop_m,
+                                js[0].current_state if js else "", st.junction_reason])
+    else:
+        assert not js
     assert obs.profile_distance_m[0] == 0 and np.all(np.diff(obs.profile_distance_m) > 0)
 out["us_per_observe"] = spent / n * 1e6
 t.close()
@@ -72,6 +80,10 @@ def test_observe_matches_libsumo():
     assert out["limit_min"] == pytest.approx(30 / 3.6, abs=0.05), "30 km/h zone ahead of BS4"
     for tid, raw_tid, d, raw_d in out["tls"]:
         assert tid == raw_tid and d == pytest.approx(raw_d)
+    # the corridor's cross traffic is in the conflict areas of its signalized junctions at times
+    assert out["junction"], "cross traffic seen in a conflict area ahead"
+    for n, d, raw_d, state, reason in out["junction"]:
+        assert n == 1 and d == pytest.approx(raw_d) and state == "R" and reason in ("foe", "exit")
     # its cost per call is reported, never asserted (a loaded machine is no fault of the code; the
     # whole loop's speed is the benchmark tools/corridor_realtime.py)
     print(f"observe: {out['us_per_observe']:.0f} us")
