@@ -158,3 +158,33 @@ print(json.dumps({"summary": r.summary, "tls": tls, "notes": sc.notes}))
     assert any("first vehicle of vClass bus" in n for n in s["notes"])
     assert summ["collisions"] == 0 and summ["red_light_violations"] == 0
     assert summ["served_stops"] == ["bs11"], summ
+
+
+def test_cosimulation_steps_equal_run_simulation():
+    """CoSimulation's start / step / close / finish is run_simulation, step by step: the same trace
+    (but the solve times) and summary; step() says when the run is over."""
+    s = _py("""
+from test_driver import PFollower
+from sumo_eacc.scenario import load_scenario
+from sumo_eacc.cosim.driver import CoSimulation, RunOptions, run_simulation
+sc = load_scenario("paper_corridor")
+opt = RunOptions(until_s=60)
+a = run_simulation(sc, lambda vid: PFollower(), opt)
+cs = CoSimulation(sc, lambda vid: PFollower(), opt)
+cs.start()
+n = 0
+try:
+    while cs.step():
+        n += 1
+finally:
+    cs.close()
+b = cs.finish()
+cols = [c for c in a.trace.columns if c != "solve_ms"]
+same = a.trace[cols].equals(b.trace[cols])
+drop = lambda d: {k: v for k, v in d.items() if k not in ("solve_ms", "buses")}
+print(json.dumps({"same_trace": bool(same), "same_summary": drop(a.summary) == drop(b.summary),
+                  "steps": [a.steps, b.steps, n + 1], "fuel": [a.summary["fuel_g"], b.summary["fuel_g"]]}))
+""")
+    assert s["same_trace"] and s["same_summary"], s
+    assert s["steps"][0] == s["steps"][1] == s["steps"][2] == 300   # 60 s of 0.2 s steps
+    assert s["fuel"][0] == s["fuel"][1] and s["fuel"][0] > 0
