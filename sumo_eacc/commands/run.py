@@ -191,7 +191,7 @@ def main(args) -> int:
         print(f"results: {out}/ ({', '.join(sorted(sim.files))}); {sim.steps} steps, "
               f"{sim.wall_s:.1f} s wall, loop {sim.loop_steps_per_s:.0f} steps/s")
     if args.plot:
-        from .plot import plot_folder
+        from ..studies.plots import plot_folder
 
         figs = plot_folder(out)
         print(f"figures: {figs.out_dir}/ ({', '.join(str(p.relative_to(figs.out_dir)) for p in figs.files)})")

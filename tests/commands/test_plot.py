@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from sumo_eacc.commands.plot import KINDS, plot_folder
+from sumo_eacc.studies.plots import KINDS, plot_folder
 
 pytestmark = pytest.mark.sumo
 

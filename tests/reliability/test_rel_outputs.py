@@ -43,7 +43,6 @@ def _fig():
 
 def _writers():
     from sumo_eacc import provenance
-    from sumo_eacc.commands import engine
     from sumo_eacc.cosim import record
     from sumo_eacc.studies import plots, report, sweep
 
@@ -56,7 +55,7 @@ def _writers():
         "report figure": ("fig.png", lambda d: report.save_figure(_fig(), d / "fig.png")),
         "plots figure": ("space_time.png", lambda d: plots._save(_fig(), d / "space_time.png")),
         "sweep results table": ("results.parquet", lambda d: sweep.write_results(frame, d)),
-        "engine plot": ("engine.png", lambda d: engine.plot(_model(), d / "engine.png")),
+        "engine plot": ("engine.png", lambda d: plots.plot_engine(_model(), d / "engine.png")),
         "run trace + summary": ("summary.json", lambda d: record.write_results(d, _trace(), {"new": True})),
     }
 
