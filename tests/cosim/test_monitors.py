@@ -127,3 +127,35 @@ def test_a_teleport_past_a_red_light_is_one_teleport():
     ev = m.update(_st(0.4, 200, 0), SimEvents(0.4, (), frozenset(("bus",)), frozenset(), frozenset(("bus",)),
                                             light_states={"T": "r"}))
     assert ev["ev_teleport"] == 1 and ev["ev_red_light"] == 0
+
+
+def test_back_from_a_teleport_off_the_network_nothing_is_judged_across_it():
+    """Issue 22 item 4: the driver counts a teleport off the network when it begins; when SUMO puts
+    the bus back (300 m on, past the red light, another leader, faster than it was set), the
+    monitor counts no second teleport, no red-light run, no cut-in, no override."""
+    m = BusMonitor("bus")
+    m.update(_st(0, 0, 3, next_tls="T", next_tls_link=0, next_tls_state="r", next_tls_distance_m=20,
+                 leader_id="car", leader_gap_m=30.0, leader_speed_mps=0.0), _ev(0, ("bus", "car")))
+    m.applied(0.0)
+    m.after_teleport()
+    ev = m.update(_st(2.0, 300, 13.9, leader_id="van", leader_gap_m=5.0, leader_speed_mps=10.0),
+                  SimEvents(2.0, (), frozenset(), frozenset(), frozenset(("bus", "van")), light_states={"T": "r"}))
+    assert (ev["ev_teleport"], ev["ev_red_light"], ev["ev_cut_in"], ev["ev_sumo_override"]) == (0, 0, 0, 0)
+    # without after_teleport the same jump is a teleport (odometer), a cut-in and an override
+    m = BusMonitor("bus")
+    m.update(_st(0, 0, 3, leader_id="car", leader_gap_m=30.0, leader_speed_mps=0.0), _ev(0, ("bus", "car")))
+    m.applied(0.0)
+    ev = m.update(_st(2.0, 300, 13.9, leader_id="van", leader_gap_m=5.0, leader_speed_mps=10.0),
+                  _ev(2.0, ("bus", "van")))
+    assert (ev["ev_teleport"], ev["ev_cut_in"], ev["ev_sumo_override"]) == (1, 1, 1)
+
+
+def test_a_leader_in_a_teleport_has_not_vanished():
+    def run(teleporting):
+        m = BusMonitor("bus")
+        m.update(_st(0, 0, 5, leader_id="car", leader_gap_m=20.0, leader_speed_mps=0.0), _ev(0, ("bus", "car")))
+        ev = SimEvents(0.2, (), frozenset(("car",)), frozenset(), frozenset(("bus",)), teleporting=teleporting)
+        return m.update(_st(0.2, 1, 5), ev)["ev_leader_vanished"]
+
+    assert run(frozenset(("car",))) == 0
+    assert run(frozenset()) == 1
