@@ -9,7 +9,7 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "mpc"))
 from instances import observation  # noqa: E402
 
-from sumo_eacc.commands.bench import replay  # noqa: E402
+from sumo_eacc.studies.bench import replay  # noqa: E402
 from sumo_eacc.mpc import solvers  # noqa: E402
 from sumo_eacc.mpc.controller import AUTO  # noqa: E402
 
@@ -35,7 +35,7 @@ def test_replay_is_exact_against_the_reference():
 
 
 def test_rel_gap_is_signed_with_a_floor():
-    from sumo_eacc.commands.bench import rel_gap
+    from sumo_eacc.studies.bench import rel_gap
 
     assert rel_gap(101.0, 100.0) == pytest.approx(0.01)
     assert rel_gap(99.0, 100.0) == pytest.approx(-0.01)
@@ -55,7 +55,7 @@ def test_baseline_replay_fast_path_equals_clarabel():
 @pytest.mark.parametrize("kind", ["follow", "red", "bus-stop"])
 def test_exact_value_scores_an_engine_sequence_independently(kind):
     """CLARABEL on the fixed-bits QCQP gives the fast path's optimum for the fast path's bits."""
-    from sumo_eacc.commands.bench import ExactValue, rel_gap
+    from sumo_eacc.studies.bench import ExactValue, rel_gap
     from sumo_eacc.mpc.controller import MPCController
     from sumo_eacc.mpc.settings import MPCSettings
 
@@ -69,3 +69,30 @@ def test_exact_value_scores_an_engine_sequence_independently(kind):
     assert score.counts["CLARABEL"] + score.counts["SCIP"] == 1
     worse = score(1.0 - plan.engine_on, inst)  # another sequence can only cost more
     assert worse is None or worse >= value - 1e-6 * abs(value)
+
+
+def test_recording_round_trips_as_json_in_a_private_cache(tmp_path, monkeypatch):
+    """The recorded observations are JSON in the user's cache (not a pickle in a world-writable
+    /tmp): exact round trip; only observation types are rebuilt."""
+    import json
+
+    import numpy as np
+
+    from sumo_eacc.studies.bench import cache_dir, decode, encode
+
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    d = cache_dir()
+    assert d == tmp_path / "cache" / "sumo-eacc" and (d.stat().st_mode & 0o077) == 0
+    obs = [observation(kind, seed=s) for s, kind in enumerate(("follow", "red", "bus-stop", "free"))]
+    back = decode(json.loads(json.dumps(encode(obs))))
+    assert len(back) == 4 and any(o.lights for o in back) and any(o.leader is not None for o in back)
+    for a, b in zip(obs, back):
+        assert type(a) is type(b)
+        for name, va in vars(a).items():
+            vb = getattr(b, name)
+            if isinstance(va, np.ndarray):
+                assert vb.dtype == va.dtype and np.array_equal(va, vb, equal_nan=True)
+            else:
+                assert repr(va) == repr(vb), name
+    with pytest.raises(ValueError, match="not an observation type"):
+        decode({"__type__": ["os", "system"], "command": "true"})

@@ -273,12 +273,12 @@ def test_timing_free_drops_only_timings(quick_synthetic):
 
 
 def test_machine_info_is_one_reader():
-    from sumo_eacc.commands import bench
     from sumo_eacc.provenance import machine_info
+    from sumo_eacc.studies import bench
 
     m = machine_info()
     assert set(m) >= {"cpu_model", "logical_cpus", "usable_cpus", "mem_gb", "load_avg_1_5_15", "platform", "python"}
-    b = bench._machine()
+    b = bench.machine()
     assert b["cpu"] == m["cpu_model"] and b["cores"] == m["logical_cpus"]
 
 
