@@ -22,6 +22,19 @@ import pandas as pd
 from ..bus.fuel import FuelAccounting, account_rows
 
 
+def step_mean_grade(grade_rad: np.ndarray) -> np.ndarray:
+    """The grade over the step that ends at each row of ONE vehicle: the mean of the row's and
+    the previous row's ``vehicle.getSlope`` (the first row: its own). A row's acceleration is
+    that of the step ending there, and the grade changes along the step (SUMO's slope is the
+    front-back chord, linear in distance between shape points), so charging the step with its
+    end grade put ~200 N of traction into engine-off glides the MPC (which uses the same step
+    mean, at the step's midpoint) had planned correctly."""
+    g = np.asarray(grade_rad, float).copy()
+    if g.size > 1:
+        g[1:] = 0.5 * (g[1:] + g[:-1])
+    return g
+
+
 def fuel_columns(df: pd.DataFrame, notes: list[str], bus_params=None, accounting: FuelAccounting | None = None,
                  dt_s: float = 0.2) -> tuple[pd.DataFrame, float | None, str | None]:
     """The trace with its fuel columns (see module doc); (trace, fuel density g/L, map source)."""
@@ -54,7 +67,7 @@ def fuel_columns(df: pd.DataFrame, notes: list[str], bus_params=None, accounting
     g = np.nan_to_num(df["grade_rad"].to_numpy(float))
     for s, e in zip(starts, ends):
         rows = pos[s:e]
-        r = account_rows(model, dt_s, v[rows], a[rows], g[rows], cmd[rows], acc)
+        r = account_rows(model, dt_s, v[rows], a[rows], step_mean_grade(g[rows]), cmd[rows], acc)
         cols["fuel_g_s"][rows] = r["fuel_g_s"]
         cols["fuel_allon_g_s"][rows] = r["fuel_allon_g_s"]
         cols["traction_N"][rows] = r["traction"]

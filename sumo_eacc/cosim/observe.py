@@ -95,8 +95,25 @@ class RouteProfile:
     edge_start_m: np.ndarray      # route position of each edge's start
     edge_length_m: np.ndarray
     s_m: np.ndarray               # sample positions (increasing)
-    grade_rad: np.ndarray
+    grade_rad: np.ndarray         # grade of the segment starting at each sample (a point vehicle)
     limit_mps: np.ndarray
+    z_m: np.ndarray | None = None  # elevation at each sample (lane shape, convert3D)
+
+    def chord_grade_rad(self, s_front_m, length_m: float) -> np.ndarray:
+        """The grade SUMO reports for a vehicle of ``length_m`` whose front is at ``s_front_m``
+        (``vehicle.getSlope``: the slope of the chord from the back position to the front
+        position, MSVehicle::getSlope), from the elevation samples; the back does not go behind
+        the route start. The controller plans with it and the fuel accounting counts with
+        getSlope, so an engine-off glide predicted by the MPC is what the trace shows."""
+        s = np.asarray(s_front_m, float)
+        if self.z_m is None or length_m <= 0.0:
+            return np.interp(s, self.s_m, self.grade_rad)
+        back = np.maximum(s - length_m, self.s_m[0])
+        run = s - back
+        dz = np.interp(s, self.s_m, self.z_m) - np.interp(back, self.s_m, self.z_m)
+        chord = np.arctan2(dz, np.where(run > 1e-6, run, 1.0))
+        point = np.interp(s, self.s_m, self.grade_rad)
+        return np.where(run > 1e-6, chord, point)
 
 
 class NetworkCache:
@@ -153,7 +170,7 @@ class NetworkCache:
         if prof is not None:
             return prof
         starts, lengths = [], []
-        ss, gs, ls = [], [], []
+        ss, gs, ls, zs = [], [], [], []
         pos = 0.0
         for i, edge in enumerate(edges):
             lane, length, s, z, limit = self._edge_samples(edge)
@@ -166,13 +183,17 @@ class NetworkCache:
             ss.extend((pos + s).tolist())
             gs.extend(grade.tolist())
             ls.extend([limit] * len(s))
+            zs.extend(z.tolist())
             pos += length
             if i + 1 < len(edges):
                 clen, climit = self._connection(lane, edges[i + 1])
-                if clen > 0:
+                if clen > 0:  # the internal lane: elevation straight from edge end to next start
+                    z_next = float(self._edge_samples(edges[i + 1])[3][0])
                     ss.extend([pos + 1e-3, pos + clen])
-                    gs.extend([grade[-1], grade[-1]])
+                    rise = math.asin(max(-0.5, min(0.5, (z_next - float(z[-1])) / clen)))
+                    gs.extend([rise, rise])
                     ls.extend([climit, climit])
+                    zs.extend([float(z[-1]), z_next])
                     pos += clen
         s_arr = np.asarray(ss)
         # make strictly increasing (edge ends and next starts coincide): shift duplicates by 1 mm
@@ -180,7 +201,7 @@ class NetworkCache:
             if s_arr[k] <= s_arr[k - 1]:
                 s_arr[k] = s_arr[k - 1] + 1e-3
         prof = RouteProfile(tuple(edges), np.asarray(starts), np.asarray(lengths), s_arr,
-                            np.asarray(gs), np.asarray(ls))
+                            np.asarray(gs), np.asarray(ls), np.asarray(zs, float))
         self._routes[edges] = prof
         return prof
 
@@ -353,13 +374,19 @@ class Observer:
         i0 = int(np.searchsorted(prof.s_m, s0, side="right"))
         i1 = int(np.searchsorted(prof.s_m, s0 + self.cfg.profile_length_m, side="right"))
         s = prof.s_m[i0:i1] - s0
-        g = prof.grade_rad[i0:i1]
         lim = prof.limit_mps[i0:i1]
         j = max(0, i0 - 1)
         here_lim = st.speed_limit_mps if math.isfinite(st.speed_limit_mps) else prof.limit_mps[j]
         d = np.concatenate(([0.0], s))
-        g = np.concatenate(([prof.grade_rad[j]], g))
         lim = np.minimum(np.concatenate(([here_lim], lim)), self.max_speed)
+        # grade as SUMO reports it for this bus (front-back chord): exact between the points
+        # where the front or the back passes an elevation sample
+        back = prof.s_m[(prof.s_m + self.length > s0) & (prof.s_m + self.length < s0 + self.cfg.profile_length_m)]
+        if len(d) >= 2:
+            knots = np.union1d(d, back + self.length - s0)
+            lim = np.interp(knots, d, lim)  # the same piecewise-linear limit, more knots
+            d = knots
+        g = prof.chord_grade_rad(s0 + d, self.length)
         if len(d) < 2:  # at the very end of the route
             d = np.array([0.0, 1.0])
             g = np.repeat(g[:1], 2)

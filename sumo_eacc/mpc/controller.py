@@ -253,7 +253,11 @@ class MPCController:
         pos = np.concatenate([[0.0], np.cumsum(dt / 2 * (prev_v[:-1] + prev_v[1:]))])
         limits = np.minimum(obs.speed_limit_at(pos[1:]), s.max_speed_mps)
         v_cap = float(min(obs.speed_limit_at(np.array([0.0]))[0], s.max_speed_mps))
-        grade = obs.grade_at(pos[:-1])
+        # the grade over each step: the mean of its start and end grade, the rule by which the fuel
+        # accounting charges each trace step (cosim.accounting.step_mean_grade, SUMO's getSlope at
+        # both ends), so a glide the MPC plans with the engine off needs no traction in the trace
+        ends = obs.grade_at(pos)
+        grade = 0.5 * (ends[:-1] + ends[1:])
         p = self.model.params
         resist_kN = (p.rolling_coefficient * p.mass_kg * p.gravity_m_s2 * np.cos(grade)
                      + p.mass_kg * p.gravity_m_s2 * np.sin(grade)) / 1000.0
