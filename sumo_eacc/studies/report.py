@@ -197,27 +197,10 @@ def _stats(vals) -> str:
     return f"{v.mean():.1f} ± {v.std(ddof=1):.1f} [{v.min():.1f}, {v.max():.1f}]"
 
 
-def build_report(out_dir) -> dict[str, Path]:
-    out_dir = Path(out_dir)
-    if not out_dir.is_dir():
-        raise InputError(f"not a sweep folder: {out_dir}")
-    df = read_results(out_dir)
-    if df.empty:
-        raise InputError(f"{out_dir}: the results table has no rows")
-    missing = {"run_id", "status", "scenario", "controller"} - set(df.columns)
-    if missing:
-        raise InputError(f"{out_dir}: results table lacks column(s) {', '.join(sorted(missing))}")
-    try:
-        info = json.loads((out_dir / "study.json").read_text())
-    except (OSError, ValueError):
-        info = {}
+def _header(df, info: dict, out_dir: Path) -> list[str]:
+    """Title, the study, its versions and the last session's throughput."""
     study = info.get("study", {})
     reference = study.get("reference")
-    df = df.copy()
-    df["group"] = [_group(r) for _, r in df.iterrows()]
-    ok = df[df["status"] == "ok"]
-    files: dict[str, Path] = {}
-
     lines = [f"# Study report: {study.get('name', out_dir.name)}", ""]
     if study.get("description"):
         lines += [study["description"], ""]
@@ -250,7 +233,12 @@ def build_report(out_dir) -> dict[str, Path]:
                      f"{s.get('wall_s', 0):.0f} s = {s['runs_per_hour']:.0f} runs/h, "
                      f"{_fmt(s.get('sim_s_per_wall_s'), 2)} simulated s per wall s")
     lines.append("")
+    return lines
 
+
+def _figures(df, reference, out_dir: Path, files: dict) -> list[str]:
+    """The savings and fuel-vs-time figures (a stale savings figure removed)."""
+    lines: list[str] = []
     if plot_savings(df, reference, out_dir / "report_savings.png") if reference else False:
         files["report_savings.png"] = out_dir / "report_savings.png"
         lines += ["## Fuel savings", "", "![savings](report_savings.png)", ""]
@@ -263,80 +251,104 @@ def build_report(out_dir) -> dict[str, Path]:
     if plot_fuel_time(df, out_dir / "report_fuel_time.png"):
         files["report_fuel_time.png"] = out_dir / "report_fuel_time.png"
         lines += ["## Fuel vs trip time", "", "![fuel vs trip time](report_fuel_time.png)", ""]
+    return lines
 
-    groups = _order(ok["group"]) if len(ok) else []
-    if len(ok):
-        rows = []
-        for scen in dict.fromkeys(ok["scenario"]):
-            for g in groups:
-                d = ok[(ok["scenario"] == scen) & (ok["group"] == g)]
-                if d.empty:
-                    continue
-                rows.append([_scen_label(scen), g, len(d), _fmt(d["fuel_g"].mean()),
-                             _fmt(d["fuel_l_per_100km"].mean()), _fmt(d["distance_km"].mean(), 3),
-                             _fmt(d["trip_time_s"].mean()), _stats(d["savings_pct"].tolist())])
-        lines += ["## Fuel and trip time (means over the runs of a group)", "",
-                  _md_table(["scenario", "controller", "runs", "fuel [g]", "fuel [L/100km]", "distance [km]",
-                             "trip time [s]", "savings [%] mean ± sd [min, max]"], rows), ""]
-        parts = [c for c in ("savings_standstill_pp", "savings_glide_pp", "savings_coast_pp", "savings_profile_pp",
-                             "savings_restart_pp") if c in ok]
-        dec_rows = []
-        for scen in dict.fromkeys(ok["scenario"]):
-            for g in groups:
-                d = ok[(ok["scenario"] == scen) & (ok["group"] == g)]
-                if parts and not d.empty and d[parts].notna().all(axis=1).any():
-                    dd = d[d[parts].notna().all(axis=1)]
-                    dec_rows.append([_scen_label(scen), g, len(dd)] + [_fmt(dd[c].mean(), 2) for c in parts]
-                                    + [_fmt(dd["savings_pct"].mean(), 2)])
-        if dec_rows:
-            lines += ["## Where the savings come from (percentage points of the reference's fuel, means)", "",
-                      "Parts of `studies.savings.decompose` under the runs' one fuel accounting; they sum to "
-                      "the saving.", "",
-                      _md_table(["scenario", "controller", "runs", "standstill engine off", "glide",
-                                 "coast to stop", "speed profile", "restarts", "savings [%]"], dec_rows), ""]
-        rows = []
-        for g in groups:
-            d = ok[ok["group"] == g]
-            ev = (d[["collisions", "red_light_violations", "bus_stops_missed"]].fillna(0).sum(axis=1) > 0).sum()
-            rows.append([g, len(d), _fmt(d["collisions"].sum(), 0), _fmt(d["red_light_violations"].sum(), 0),
-                         _fmt(d["bus_stops_missed"].sum(), 0), _fmt(d["emergency_brakes"].sum(), 0),
-                         _fmt(d["min_gap_margin_m"].min(), 2), int(ev)])
-        if "route_completed" in ok:
-            import pandas as pd
 
-            live = []
-            for g in groups:
-                d = ok[ok["group"] == g]
-                done = d["route_completed"].map(_truthy)
-                frac = pd.to_numeric(d.get("route_fraction"), errors="coerce") if "route_fraction" in d else None
-                stalled = pd.to_numeric(d.get("stalled_s"), errors="coerce") if "stalled_s" in d else None
-                live.append([g, len(d), int((done == True).sum()),  # noqa: E712
-                             _fmt(frac.min() * 100 if frac is not None and frac.notna().any() else None),
-                             _fmt(stalled.sum() if stalled is not None else None),
-                             int((stalled > 0).sum()) if stalled is not None else "–"])
-            lines += ["## Route completion and stalls", "",
-                      "A run is complete when every bus arrived at the end of its route; stalled = time standing "
-                      "still with nothing to wait for (docs/outputs.md).", "",
-                      _md_table(["controller", "runs", "complete", "min route covered [%]", "stalled [s] (sum)",
-                                 "runs with a stall"], live), ""]
-        lines += ["## Safety (sums over runs)", "",
-                  _md_table(["controller", "runs", "collisions", "red-light violations", "stops missed",
-                             "supervisor clamps", "min gap margin [m]", "runs with an event"], rows), ""]
-        rows = []
+def _fuel_tables(ok, groups) -> list[str]:
+    lines: list[str] = []
+    rows = []
+    for scen in dict.fromkeys(ok["scenario"]):
         for g in groups:
-            d = ok[ok["group"] == g]
-            for solver in dict.fromkeys(d["solver"].fillna("default")):
-                ds = d[d["solver"].fillna("default") == solver]
-                sim, wall = ds["sim_s"].sum(), ds["wall_s"].sum()
-                rows.append([g, solver if g not in PEERS else "–", len(ds),
-                             _fmt(ds["solve_ms_median"].median()), _fmt(ds["solve_ms_p95"].max()),
-                             _fmt(ds["fallbacks"].sum(), 0), _fmt(ds["wall_s"].mean()),
-                             _fmt(sim / wall if wall else None, 2)])
-        lines += ["## Solve time and cost", "",
-                  "solve ms: median over runs of the per-run median; p95: the worst per-run p95. "
-                  "wall = whole run process (start-up, SUMO, controller, writing).", "",
-                  _md_table(["controller", "solver", "runs", "solve ms median", "solve ms p95 (max)",
-                             "fallback steps", "wall s per run", "sim s per wall s"], rows), ""]
+            d = ok[(ok["scenario"] == scen) & (ok["group"] == g)]
+            if d.empty:
+                continue
+            rows.append([_scen_label(scen), g, len(d), _fmt(d["fuel_g"].mean()),
+                         _fmt(d["fuel_l_per_100km"].mean()), _fmt(d["distance_km"].mean(), 3),
+                         _fmt(d["trip_time_s"].mean()), _stats(d["savings_pct"].tolist())])
+    lines += ["## Fuel and trip time (means over the runs of a group)", "",
+              _md_table(["scenario", "controller", "runs", "fuel [g]", "fuel [L/100km]", "distance [km]",
+                         "trip time [s]", "savings [%] mean ± sd [min, max]"], rows), ""]
+    parts = [c for c in ("savings_standstill_pp", "savings_glide_pp", "savings_coast_pp", "savings_profile_pp",
+                         "savings_restart_pp") if c in ok]
+    dec_rows = []
+    for scen in dict.fromkeys(ok["scenario"]):
+        for g in groups:
+            d = ok[(ok["scenario"] == scen) & (ok["group"] == g)]
+            if parts and not d.empty and d[parts].notna().all(axis=1).any():
+                dd = d[d[parts].notna().all(axis=1)]
+                dec_rows.append([_scen_label(scen), g, len(dd)] + [_fmt(dd[c].mean(), 2) for c in parts]
+                                + [_fmt(dd["savings_pct"].mean(), 2)])
+    if dec_rows:
+        lines += ["## Where the savings come from (percentage points of the reference's fuel, means)", "",
+                  "Parts of `studies.savings.decompose` under the runs' one fuel accounting; they sum to "
+                  "the saving.", "",
+                  _md_table(["scenario", "controller", "runs", "standstill engine off", "glide",
+                             "coast to stop", "speed profile", "restarts", "savings [%]"], dec_rows), ""]
+    return lines
+
+
+def _liveness_table(ok, groups) -> list[str]:
+    import pandas as pd
+
+    if "route_completed" not in ok:
+        return []
+    lines: list[str] = []
+    live = []
+    for g in groups:
+        d = ok[ok["group"] == g]
+        done = d["route_completed"].map(_truthy)
+        frac = pd.to_numeric(d.get("route_fraction"), errors="coerce") if "route_fraction" in d else None
+        stalled = pd.to_numeric(d.get("stalled_s"), errors="coerce") if "stalled_s" in d else None
+        live.append([g, len(d), int((done == True).sum()),  # noqa: E712
+                     _fmt(frac.min() * 100 if frac is not None and frac.notna().any() else None),
+                     _fmt(stalled.sum() if stalled is not None else None),
+                     int((stalled > 0).sum()) if stalled is not None else "–"])
+    lines += ["## Route completion and stalls", "",
+              "A run is complete when every bus arrived at the end of its route; stalled = time standing "
+              "still with nothing to wait for (docs/outputs.md).", "",
+              _md_table(["controller", "runs", "complete", "min route covered [%]", "stalled [s] (sum)",
+                         "runs with a stall"], live), ""]
+    return lines
+
+
+def _safety_table(ok, groups) -> list[str]:
+    lines: list[str] = []
+    rows = []
+    for g in groups:
+        d = ok[ok["group"] == g]
+        ev = (d[["collisions", "red_light_violations", "bus_stops_missed"]].fillna(0).sum(axis=1) > 0).sum()
+        rows.append([g, len(d), _fmt(d["collisions"].sum(), 0), _fmt(d["red_light_violations"].sum(), 0),
+                     _fmt(d["bus_stops_missed"].sum(), 0), _fmt(d["emergency_brakes"].sum(), 0),
+                     _fmt(d["min_gap_margin_m"].min(), 2), int(ev)])
+    lines += ["## Safety (sums over runs)", "",
+              _md_table(["controller", "runs", "collisions", "red-light violations", "stops missed",
+                         "supervisor clamps", "min gap margin [m]", "runs with an event"], rows), ""]
+    return lines
+
+
+def _solve_table(ok, groups) -> list[str]:
+    lines: list[str] = []
+    rows = []
+    for g in groups:
+        d = ok[ok["group"] == g]
+        for solver in dict.fromkeys(d["solver"].fillna("default")):
+            ds = d[d["solver"].fillna("default") == solver]
+            sim, wall = ds["sim_s"].sum(), ds["wall_s"].sum()
+            rows.append([g, solver if g not in PEERS else "–", len(ds),
+                         _fmt(ds["solve_ms_median"].median()), _fmt(ds["solve_ms_p95"].max()),
+                         _fmt(ds["fallbacks"].sum(), 0), _fmt(ds["wall_s"].mean()),
+                         _fmt(sim / wall if wall else None, 2)])
+    lines += ["## Solve time and cost", "",
+              "solve ms: median over runs of the per-run median; p95: the worst per-run p95. "
+              "wall = whole run process (start-up, SUMO, controller, writing).", "",
+              _md_table(["controller", "solver", "runs", "solve ms median", "solve ms p95 (max)",
+                         "fallback steps", "wall s per run", "sim s per wall s"], rows), ""]
+    return lines
+
+
+def _problems(df, ok, reference) -> list[str]:
+    """Runs without savings, failed and pending runs."""
+    lines: list[str] = []
     if reference and "savings_note" in df:
         nos = ok[ok["savings_note"].notna() & (ok["savings_note"].astype(str) != "")]
         if len(nos):
@@ -360,6 +372,35 @@ def build_report(out_dir) -> dict[str, Path]:
     pending = df[df["status"] == "pending"]
     if len(pending):
         lines += [f"{len(pending)} run(s) not run yet (interrupted sweep): rerun the same sweep command.", ""]
+    return lines
+
+
+def build_report(out_dir) -> dict[str, Path]:
+    """``report.md`` and the figures of a sweep folder; returns {name: path}."""
+    out_dir = Path(out_dir)
+    if not out_dir.is_dir():
+        raise InputError(f"not a sweep folder: {out_dir}")
+    df = read_results(out_dir)
+    if df.empty:
+        raise InputError(f"{out_dir}: the results table has no rows")
+    missing = {"run_id", "status", "scenario", "controller"} - set(df.columns)
+    if missing:
+        raise InputError(f"{out_dir}: results table lacks column(s) {', '.join(sorted(missing))}")
+    try:
+        info = json.loads((out_dir / "study.json").read_text())
+    except (OSError, ValueError):
+        info = {}
+    reference = info.get("study", {}).get("reference")
+    df = df.copy()
+    df["group"] = [_group(r) for _, r in df.iterrows()]
+    ok = df[df["status"] == "ok"]
+    files: dict[str, Path] = {}
+    lines = _header(df, info, out_dir) + _figures(df, reference, out_dir, files)
+    if len(ok):
+        groups = _order(ok["group"])
+        lines += _fuel_tables(ok, groups) + _liveness_table(ok, groups) + _safety_table(ok, groups)
+        lines += _solve_table(ok, groups)
+    lines += _problems(df, ok, reference)
     path = out_dir / "report.md"
     atomic_write(path, "\n".join(lines))
     files["report.md"] = path
