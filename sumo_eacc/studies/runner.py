@@ -2,7 +2,7 @@
 ``run_one(request) -> RunResult``.
 
 ``sumo-eacc run`` builds a request from its options and calls ``run_one`` in-process; ``compare``
-and ``paper`` run ``sumo-eacc run`` in child processes (``studies.compare.RunSpec.argv``, one
+and ``paper`` run ``sumo-eacc run`` in child processes (``studies.runs.RunSpec.argv``, one
 libsumo simulation per process); a ``sweep`` child builds its request from the run's grid
 config (``sweep.child``). So every run is validated and its controller built here.
 

@@ -12,7 +12,7 @@ import pytest
 from sumo_eacc.cli import main as cli_main
 from sumo_eacc.errors import InputError
 from sumo_eacc.studies import compare
-from sumo_eacc.studies.compare import RunSpec, execute_runs
+from sumo_eacc.studies.runs import RunSpec, execute_runs
 
 
 class FakeRunner:

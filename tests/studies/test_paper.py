@@ -118,7 +118,7 @@ def quick_synthetic(tmp_path_factory):
 def full_collected(tmp_path_factory):
     """The full plan's tables (no figures): Table I runs last the lead's whole cycle, Table II runs
     end with the arrival."""
-    from sumo_eacc.studies.compare import execute_runs
+    from sumo_eacc.studies.runs import execute_runs
 
     out = tmp_path_factory.mktemp("paper_full")
     specs = paper.plan_runs()

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from dataclasses import asdict
 
-from ..compare import RunOutcome, RunSpec
+from ..runs import RunOutcome, RunSpec
 from ..savings import DECOMPOSITION_KEYS, decompose, fuel_savings_pct, relative_diff_pct, savings_per_km_pct
 from .plan import ACCOUNTINGS, run_name
 from .runs import following_incomplete, run_detail

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..compare import RunSpec
+from ..runs import RunSpec
 from .plan import CORRIDOR, SPAT_CORRIDOR
 
 #: the corridor figures: (file suffix, scenario, {label: run name}, title)

@@ -31,7 +31,7 @@ the baseline (a continuous QCQP) always uses its default convex solver.
 
 from __future__ import annotations
 
-from ..compare import RunSpec
+from ..runs import RunSpec
 
 QUICK_UNTIL_S = 150.0
 QUICK_N25_UNTIL_S = 8.0

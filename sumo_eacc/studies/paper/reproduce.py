@@ -16,7 +16,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 
 from ...provenance import atomic_write, write_json
-from ..compare import RunOutcome, execute_runs, read_summary
+from ..runs import RunOutcome, execute_runs, read_summary
 from ..savings import DEFINITION as SAVINGS_DEFINITION
 from .collect import collect
 from .figures import make_figures

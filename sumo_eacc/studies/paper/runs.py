@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..compare import RunOutcome
+from ..runs import RunOutcome
 from ..savings import incomplete_reason
 from .plan import FOLLOW_KEEP_UP, WINDOW_S
 
