@@ -336,5 +336,3 @@ def replay(observations, formulation: str, horizon: int, solvers_: list[str], re
                        reference_scored_by=dict(ref_scorer.counts) if ref_scorer is not None else None)
         rows.append(row)
     return rows, gaps
-
-

@@ -134,5 +134,3 @@ def _styles(series: dict) -> dict:
             groups[g] = _LINESTYLES[len(groups) % len(_LINESTYLES)]
         out[label] = groups[g]
     return out
-
-

@@ -81,5 +81,3 @@ def plot_engine_map(path: Path, model=None) -> PlotResult:
     return PlotResult(path=path, axes=[
         {"title": "BSFC [g/kWh]", "xlabel": "engine speed [rpm]", "ylabel": "engine torque [N·m]"},
         {"title": "gear regions", "xlabel": "vehicle speed v [m/s]", "ylabel": "traction force F_t [kN]"}])
-
-

@@ -208,5 +208,3 @@ def plot_folder(folder, out_dir=None) -> Figures:
         raise InputError(f"{folder} is a sweep folder: 'sumo-eacc report {folder}' draws its figures; "
                          f"'sumo-eacc plot {folder}/runs/<run_id>' those of one run")
     raise InputError(f"{folder}: neither a run folder (summary.json + trace) nor a compare folder (compare.json)")
-
-

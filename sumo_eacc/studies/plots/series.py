@@ -219,5 +219,3 @@ def plot_gap(series: dict[str, pd.DataFrame], path: Path, d_max_m: float = 10.0,
     ax.legend(loc="upper right", fontsize=8, ncol=2)
     ax.grid(alpha=0.3)
     return _save(fig, path)
-
-

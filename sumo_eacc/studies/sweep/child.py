@@ -99,5 +99,3 @@ def child_main(argv: list[str]) -> int:
         traceback.print_exc()
         print(ERROR_PREFIX + _one_line(f"{type(exc).__name__}: {exc}"), file=sys.stderr)
         return 1
-
-

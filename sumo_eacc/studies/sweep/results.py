@@ -124,5 +124,3 @@ def read_results(out_dir: Path):
             except Exception as exc:  # noqa: BLE001 - any parse problem is bad input
                 raise InputError(f"{p}: cannot read the results table: {_one_line(exc)[:200]}") from None
     raise InputError(f"{out_dir}: no results.parquet or results.csv (run 'sumo-eacc sweep' first)")
-
-

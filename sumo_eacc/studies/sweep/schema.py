@@ -281,5 +281,3 @@ def load_study(path) -> Study:
     return Study(name=name, description=st.get("description", ""), path=path.resolve(), until_s=until,
                  reference=reference, timeout_s=timeout, grid=grid, runs=runs, doc=doc,
                  sha256=hashlib.sha256(raw).hexdigest(), grid_points=points)
-
-

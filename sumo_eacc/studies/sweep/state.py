@@ -58,5 +58,3 @@ def place(tmp: Path, final: Path) -> bool:
 def write_run_json(p: Path, obj) -> None:
     """run.json / failed.json (strict JSON: no NaN)."""
     write_json(p, obj, allow_nan=False, default=str)
-
-
