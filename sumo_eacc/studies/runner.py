@@ -150,7 +150,12 @@ class RunRequest:
                               ("--realtime", self.realtime or None)):
                 if val is not None:
                     raise InputError(f"{name} has no meaning for the '{ctrl}' peer (SUMO drives the bus)")
-        set_("accounting", fuel_accounting(self.start_stop, self.fuel_cutoff, self.restart_fuel_g))
+        acc = fuel_accounting(self.start_stop, self.fuel_cutoff, self.restart_fuel_g)
+        set_("accounting", acc)
+        if self.start_stop is not None:   # None stays None: the scenario's [controller] start_stop then
+            set_("start_stop", acc.start_stop)
+        set_("fuel_cutoff", acc.fuel_cutoff_above_rpm)
+        set_("restart_fuel_g", acc.restart_fuel_g if self.restart_fuel_g is not None else None)
         mlo, mhi = registry.MASS_RANGE_KG
         mass = number("--mass-kg", self.mass_kg, float, lo=mlo, hi=mhi)
         set_("mass_kg", mass)
