@@ -33,7 +33,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from . import liveness
+from . import junction, liveness
 from .monitors import EVENT_COLUMNS
 
 TRACE_COLUMNS = (
@@ -189,6 +189,8 @@ def _vehicle_summary(df: pd.DataFrame, dt: float, density: float, config: dict |
     out.update(_engine_summary(df, dt, config))
     out.update(liveness.route_summary(df, dt))
     out.update(liveness.stall_summary(df, dt, config))
+    # seconds the bus stood (< 0.1 m/s) with its front on an internal junction lane (cosim.junction)
+    out["junction_standing_s"] = _f(junction.junction_standing_s(df["edge"], df["speed_mps"], dt))
     return out
 
 
@@ -219,7 +221,7 @@ def _events(s: dict) -> dict:
 _SUM_KEYS = ("distance_km", "fuel_g", "fuel_hbefa_g", "engine_off_time_s", "engine_off_steps",
              "engine_off_traction_steps", "engine_restarts", "collisions",
              "red_light_violations", "bus_stops_served", "bus_stops_missed", "stops_at_red",
-             "emergency_brakes", "sumo_overrides", "speeding_time_s", "teleports", "vanished",
+             "emergency_brakes", "sumo_overrides", "speeding_time_s", "junction_standing_s", "teleports", "vanished",
              "cut_ins", "leader_vanished", "program_changes")
 
 
