@@ -156,7 +156,7 @@ class RunRequest:
             set_("start_stop", acc.start_stop)
         set_("fuel_cutoff", acc.fuel_cutoff_above_rpm)
         set_("restart_fuel_g", acc.restart_fuel_g if self.restart_fuel_g is not None else None)
-        mlo, mhi = registry.MASS_RANGE_KG
+        mlo, mhi = (int(x) if float(x).is_integer() else x for x in registry.MASS_RANGE_KG)   # '40000' in messages
         mass = number("--mass-kg", self.mass_kg, float, lo=mlo, hi=mhi)
         set_("mass_kg", mass)
         if mass is not None:

@@ -40,8 +40,8 @@ def test_text_and_values_give_the_same_request():
 
 
 @pytest.mark.parametrize("kw, needle", [
-    ({"mass_kg": 50_000}, f"--mass-kg must be <= {BusParams._LIMITS['mass_kg'][1]}"),   # run allowed 60000
-    ({"mass_kg": 1_500}, f"--mass-kg must be >= {BusParams._LIMITS['mass_kg'][0]}"),
+    ({"mass_kg": 50_000}, f"--mass-kg must be <= {BusParams._LIMITS['mass_kg'][1]:g}, got 50000"),  # run: 60000
+    ({"mass_kg": 1_500}, f"--mass-kg must be >= {BusParams._LIMITS['mass_kg'][0]:g}, got 1500"),
     ({"horizon": 100}, "absurd"),
     ({"horizon": 8.5}, "integer"),
     ({"controller": "sumo", "horizon": 8}, "no meaning for the 'sumo' peer"),
