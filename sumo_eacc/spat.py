@@ -30,16 +30,22 @@ from typing import Any, Iterable, Sequence
 
 INF = float("inf")
 
-#: Default lowest green-wave speed [m/s]: arriving at a crawl long after a green start is not a
-#: green wave (and the paper's v_min, the road's minimum speed, is usually 0 in a city).
-DEFAULT_V_MIN_MPS = 3.0
+#: Default lowest green-wave speed [m/s] (``MPCSettings.green_wave_min_speed_mps`` takes it):
+#: arriving at a crawl long after a green start is not a green wave (and the paper's v_min, the
+#: road's minimum speed, is usually 0 in a city). 4 m/s = 14.4 km/h, SUMO's GLOSA device's
+#: ``device.glosa.min-speed`` as the glosa peer sets it.
+DEFAULT_V_MIN_MPS = 4.0
 #: Default time margin [s] before the end of green (start of amber/red) at the planned arrival.
 DEFAULT_MARGIN_S = 2.0
 #: Default time margin [s] after a future green start at the planned arrival.
 DEFAULT_START_MARGIN_S = 0.5
 #: Smallest margin used before a red (windows are half-open, arrival exactly at red is red).
 MIN_MARGIN_S = 1e-3
-#: Default comfortable deceleration [m/s^2] for the amber rule (controller *and* monitor).
+#: The amber rule's deceleration [m/s^2] (controller, supervisor, monitor, junction guard): a bus
+#: that can no longer stop at the line braking this hard when the light turns amber is committed
+#: and drives on. It is not the deceleration the MPC plans stops with
+#: (``MPCSettings.comfort_decel_mps2`` = 1.5 m/s^2, for standing passengers): the amber
+#: decision may ask more of the brakes than a planned stop does.
 COMFORT_DECEL_MPS2 = 2.0
 
 _CLASS = {"G": "G", "g": "G", "o": "G", "O": "G", "y": "Y", "Y": "Y",

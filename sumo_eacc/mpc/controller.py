@@ -50,6 +50,31 @@ REALTIME_BUDGET_FRACTION = 0.85
 CUT_SEED_MARGIN = 0.25
 #: ``solve_instance``'s default: :meth:`MPCController.time_limit_ms` (None when deterministic).
 AUTO = "auto"
+#: The terminal stop chords cover speeds up to this factor × the bus top speed (a bus can enter
+#: a step above its cap by the speed limit's own step; the chords must bound it there too).
+STOP_CHORD_SPEED_FACTOR = 1.25
+#: A light reported with its stop line at most this far behind the front still governs (a
+#: front standing on the line, within rounding, has not crossed it).
+LIGHT_BEHIND_M = 0.5
+#: Lead prediction: no leader is predicted faster than this [m/s] (144 km/h: above any urban
+#: limit, a bound for a noisy speed measurement, not a behaviour).
+LEAD_SPEED_CAP_MPS = 40.0
+#: A plan counts as exceeding P_max only by more than this [kW] (0.25 % of the 210 kW engine:
+#: below what the per-gear fuel-power fit resolves, its RMSE is 6-17 kW).
+POWER_VIOLATION_TOL_KW = 0.5
+#: Cut rounds of the "qp" power form per step: each replaces the weaker cut at a violating step
+#: by the tangent there; four bound a step's work when the limit binds at several steps (the
+#: plan of the last round is used, its P_max excess logged).
+MAX_CUT_ROUNDS = 4
+#: Fallback level 1 (the shifted previous plan) only while the bus is where that plan expected:
+#: its speed within this [m/s] of the plan's (one step at 2.5 m/s² of disagreement).
+SHIFT_SPEED_TOL_MPS = 0.5
+#: ... and only while the shifted plan can still stop at the stop target braking up to this
+#: factor × the comfortable deceleration (a fallback may brake a little harder than planned).
+SHIFT_STOP_DECEL_FACTOR = 1.2
+#: Fallback level 3 (the safe stopping law) brakes up to this factor × the MPC's brake limit
+#: (3 m/s² → 4.5 m/s², SUMO's default passenger-car decel; a bus's emergency decel is ~7 m/s²).
+SAFE_STOP_DECEL_FACTOR = 1.5
 
 
 def realtime_budget_ms(dt_s: float) -> float:
@@ -128,7 +153,7 @@ class MPCController:
             dt_s=s.dt_s, m_eq_t=m_eq_t, aero_slope_kN_per_mps=k_aero * aero.p1,
             aero_offset_kN=k_aero * aero.p2, brake_max_kN=s.max_brake_decel_mps2 * m_eq_t,
             accel_max_mps2=s.max_accel_mps2,
-            stop_chords=stop_chords(s.comfort_decel_mps2, max(s.max_speed_mps, 1.0) * 1.25))
+            stop_chords=stop_chords(s.comfort_decel_mps2, max(s.max_speed_mps, 1.0) * STOP_CHORD_SPEED_FACTOR))
         self.solver, form = _resolve_solver(s)
         self.switch_kJ = s.weights.switch + 0.5 * self.restart_kJ()
         weights = dataclasses.replace(s.weights, switch=self.switch_kJ)
@@ -178,7 +203,7 @@ class MPCController:
             if aim < bs.distance_to_start_m:  # very short stop: aim at its middle
                 aim = 0.5 * (bs.distance_to_start_m + bs.distance_to_end_m)
             targets.append(StopTarget("bus_stop", bs.stop_id, aim))
-        lights = [light for light in obs.lights if light.distance_m >= -0.5]
+        lights = [light for light in obs.lights if light.distance_m >= -LIGHT_BEHIND_M]
         v_ref = set_speed
         tag = "cruise"
         if self.switching and s.spat == "full":  # HMPC: full SPaT, green wave
@@ -283,7 +308,7 @@ class MPCController:
         leader = obs.leader
         following = leader is not None and leader.gap_m <= s.sensor_range_m
         if following:
-            vp, used = predict_lead_speeds(leader, N, dt, s.prediction, v_cap_mps=40.0)
+            vp, used = predict_lead_speeds(leader, N, dt, s.prediction, v_cap_mps=LEAD_SPEED_CAP_MPS)
             d0 = float(leader.gap_m)
             mode = f"follow-{used}" + ("" if stop is None else "+" + mode)
         else:
@@ -368,10 +393,10 @@ class MPCController:
         inst.cut_c0, inst.cut_cv, inst.cut_cf = c0, cv, cf
 
     def _power_violations(self, inst: Instance, plan: Plan) -> list[int]:
-        """Horizon steps with the engine on whose plan exceeds P_max by more than 0.5 kW."""
+        """Horizon steps with the engine on whose plan exceeds P_max by more than POWER_VIOLATION_TOL_KW."""
         val = f_app_kW(vars(inst), plan.v_mps[:-1], plan.traction_kN)
         on = np.asarray(plan.engine_on) >= 0.5
-        return [int(k) for k in np.flatnonzero(on & (val > inst.p_max_kW + 0.5))]
+        return [int(k) for k in np.flatnonzero(on & (val > inst.p_max_kW + POWER_VIOLATION_TOL_KW))]
 
     # ------------------------------------------------------------------------------------------
     def time_limit_ms(self) -> float | None:
@@ -406,7 +431,7 @@ class MPCController:
             extra["binary_start"] = shifted
         result = None
         plan = None
-        for _ in range(4):  # cut rounds (qp form); one round for the qcqp form
+        for _ in range(MAX_CUT_ROUNDS):  # cut rounds (qp form); one round for the qcqp form
             t_round = time.perf_counter()
             left_ms = None if t_end is None else max((t_end - t_round) * 1000.0, 1.0)
             prob.set(inst)
@@ -470,11 +495,11 @@ class MPCController:
         if prev is not None and self.plan_age + 2 < len(prev.v_mps):
             age = self.plan_age + 1
             v_now, v_next = float(obs.speed_mps), float(prev.v_mps[age + 1])
-            ok = abs(prev.v_mps[age] - v_now) < 0.5
+            ok = abs(prev.v_mps[age] - v_now) < SHIFT_SPEED_TOL_MPS
             gap_next = inst.d0_m + s.dt_s / 2 * (inst.vp_mps[0] + inst.vp_mps[1] - v_now - v_next)
             ok &= gap_next >= s.d_min_m + s.h_s_s * v_next
             stop_next = inst.s0_m - s.dt_s / 2 * (v_now + v_next)
-            ok &= stop_next >= 0 and spat.could_stop(stop_next, v_next, s.comfort_decel_mps2 * 1.2)
+            ok &= stop_next >= 0 and spat.could_stop(stop_next, v_next, s.comfort_decel_mps2 * SHIFT_STOP_DECEL_FACTOR)
             if ok:
                 self.plan_age = age
                 shifted = Plan(prev.v_mps[age:], prev.traction_kN[age:], prev.brake_kN[age:],
@@ -502,7 +527,7 @@ class MPCController:
             closing = max(v - vp, 0.0)
             room = max(inst.d0_m - s.d_min_m, 0.1)
             need = max(need, closing * closing / (2 * room))
-        decel = min(need, s.max_brake_decel_mps2 * 1.5)
+        decel = min(need, s.max_brake_decel_mps2 * SAFE_STOP_DECEL_FACTOR)
         v1 = max(0.0, v - decel * s.dt_s)
         N = self.horizon
         vs = np.concatenate([[v], np.full(N, v1)])

@@ -9,6 +9,7 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass, field
 
+from .. import spat
 from ..errors import InputError
 from .solver_options import SolverOptions
 
@@ -61,12 +62,12 @@ class MPCSettings:
     delta_ft_max_N: float = 1500.0  # ΔF_t,max per step (comfort)
     max_brake_decel_mps2: float = 3.0   # brake limit F_b,max / m_eq
     max_accel_mps2: float = 1.0         # the bus vType's accel (SUMO caps launches there; comfort)
-    comfort_decel_mps2: float = 1.5     # terminal "can still stop" constraint of the MPC
+    comfort_decel_mps2: float = 1.5     # planned stops, terminal "can still stop" (the amber rule: spat.COMFORT_DECEL_MPS2)
     stop_line_margin_m: float = 0.3     # aim the front this far before a red stop line
     stop_tolerance_m: float = 0.5       # d_m of eq. 8: "close to the line"
     dwell_s: float = 10.0               # bus-stop dwell (paper s_t)
     set_speed_mps: float | None = None  # driver's set speed; None = the speed limit
-    green_wave_min_speed_mps: float = 4.0
+    green_wave_min_speed_mps: float = spat.DEFAULT_V_MIN_MPS  # 4 m/s
     green_wave_choice: str = "fastest"  # spat.GREEN_WAVE_CHOICES; "slowest" = the paper's v_ref,min
     #: the HMPC's traffic-light information: "full" SPaT (future phases, green wave) or "current"
     #: (only the current phase of the next light, as the baseline: the SPaT ablation)
