@@ -35,10 +35,7 @@ import numpy as np
 from ..mpc.observation import BusStopAhead, LeaderObs, Observation
 from .junction import JunctionGuard, JunctionStop
 
-try:  # the SPaT reader (issue 3); a minimal current-phase fallback otherwise
-    from .spat_reader import SpatReader
-except ImportError:  # pragma: no cover - only while the reader has not landed
-    SpatReader = None
+from .spat_reader import SpatReader
 
 INVALID = -1e29  # SUMO's INVALID_DOUBLE_VALUE is -2^30; anything this negative is invalid
 STOP_REACHED = 1  # StopData.stopFlags / getStopState bit
@@ -206,21 +203,6 @@ class NetworkCache:
         return prof
 
 
-def _fallback_lights(sim, veh_id: str, now_s: float, max_distance_m: float):
-    """Current phase only (conservative: red beyond the next switch) - used only without
-    ``cosim.spat_reader``."""
-    from ..spat import LightAhead, SignalWindow
-
-    out = []
-    for tls, link, dist, state in sim.vehicle.getNextTLS(veh_id):
-        if dist > max_distance_m:
-            break
-        cls = {"G": "G", "g": "G", "y": "Y", "Y": "Y"}.get(state, "R")
-        end = float(sim.trafficlight.getNextSwitch(tls)) - now_s
-        out.append(LightAhead(tls, float(dist), (SignalWindow(0.0, max(end, 0.0), cls),), False, int(link)))
-    return tuple(out)
-
-
 @dataclass
 class ObserverConfig:
     sensor_range_m: float = 100.0
@@ -240,7 +222,7 @@ class Observer:
         self.veh = veh_id
         self.cache = cache
         self.cfg = config or ObserverConfig()
-        self.spat = spat
+        self.spat = spat if spat is not None else SpatReader(sim)  # no silent current-phase-only mode
         self.lead_future = lead_future   # callable(leader_id, now_s, n, dt) -> array | None
         self.min_gap = float(sim.vehicle.getMinGap(veh_id))
         self.length = float(sim.vehicle.getLength(veh_id))
@@ -350,10 +332,7 @@ class Observer:
             # end - 1.0 m not reliably): plan the front into its last SHORT_STOP_WINDOW_M
             to_start = to_end - (length - self.length if length >= self.length else min(length, SHORT_STOP_WINDOW_M))
             bus_stop = BusStopAhead(st.stop_id, float(to_start), float(to_end), st.stop_duration_s)
-        if self.spat is not None:
-            lights = self.spat.lights_ahead(self.veh, now_s, self.cfg.lights_range_m)
-        else:
-            lights = _fallback_lights(self.sim, self.veh, now_s, self.cfg.lights_range_m)
+        lights = self.spat.lights_ahead(self.veh, now_s, self.cfg.lights_range_m)
         if math.isfinite(st.junction_stop_m):
             # first among equals: at a light's own line the junction's stop is the one to keep
             js = JunctionStop(st.junction_stop_m, st.junction_reason, st.junction_vehicle, st.junction_id)
@@ -395,7 +374,5 @@ class Observer:
 
 
 def make_spat(sim):
-    """A SPaT reader for this simulation, or None (then the current-phase fallback is used)."""
-    if SpatReader is None:
-        return None
+    """The SPaT reader of this simulation (share one among the observers of a run)."""
     return SpatReader(sim)
