@@ -25,7 +25,7 @@ from ..errors import InputError
 from ..provenance import atomic_write, write_json
 from .registry import CONTROLLERS, PEERS  # the one registry of controller names (peers: SUMO drives)
 from .runs import Runner, RunSpec, execute_runs
-from .savings import decompose, fuel_savings_pct, incomplete_reason, relative_diff_pct
+from .savings import decompose, fuel_savings_pct, incomplete_reason
 
 
 def parse_controllers(text: str) -> list[str]:
@@ -46,12 +46,6 @@ def _num(x, nd=1):
     if isinstance(x, float):
         return f"{x:.{nd}f}"
     return str(x)
-
-
-def savings_pct(ref: float | None, x: float | None) -> float | None:
-    """(ref − x) / ref · 100 of two plain numbers (kept for callers of the old name). Fuel savings
-    are ``studies.savings.fuel_savings_pct`` (per km, complete runs only)."""
-    return relative_diff_pct(ref, x)
 
 
 def controller_row(name: str, summary: dict, trace=None) -> dict:
