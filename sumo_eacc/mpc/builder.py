@@ -67,6 +67,12 @@ class VehicleConstants:
     stop_chords: tuple[tuple[float, float, float], ...]  # (d_from, v_from, slope): v ≤ v_from + slope (s − d_from)
 
 
+#: A small curvature on the kinetic-energy shortfall variable (kJ per (m/s)²): DAQP needs a
+#: strictly convex QP and the shortfall had only its linear price (w_kinetic ~ 300-500 kJ per
+#: m/s); 1 kJ/(m/s)² is 3 % of the tracking cost-to-go weight at a 4 m/s deficit.
+SHORT_CURVATURE_KJ = 1.0
+
+
 def stop_chords(comfort_decel_mps2: float, v_cap_mps: float = 25.0) -> tuple[tuple[float, float, float], ...]:
     """Inner linear approximation of v ≤ sqrt(2 b s): chords of the concave curve.
 
@@ -120,6 +126,9 @@ class Instance:
     w_term: float = 0.0
     v_term_mps: float = 0.0
     w_restart: float = 0.0
+    #: The fuel still owed for the kinetic energy the bus must buy after the horizon to reach
+    #: v_term: w_kinetic · max(0, v_term − v_N) (kJ per m/s; 0 = off).
+    w_kinetic: float = 0.0
     # cut pool rows for the "qp" form: c0·n + cv·w + cF·F ≤ 0 (N × CUTS_PER_STEP each)
     cut_c0: np.ndarray | None = None
     cut_cv: np.ndarray | None = None
@@ -171,6 +180,8 @@ class MPCProblem:
             # sits in the Hessian and the linear cost, not in an equality row (the B&B's reducer
             # keeps its basis factorization while the equality rows repeat)
             "w_term": P(nonneg=True), "w_term_v": P(), "w_term_c": P(nonneg=True), "w_restart": P(nonneg=True),
+            # the kinetic energy still to buy after the horizon, w_kin · max(0, v_term − v_N)
+            "w_kin": P(nonneg=True), "v_kin": P(),
         }
         p = self.p
         v = cp.Variable(N + 1, name="v")
@@ -181,6 +192,7 @@ class MPCProblem:
         e2 = cp.Variable(N, nonneg=True, name="e2")
         e3 = cp.Variable(N, nonneg=True, name="e3")
         e4 = cp.Variable(N, nonneg=True, name="e4")
+        short = cp.Variable(nonneg=True, name="short")  # max(0, v_term − v_N)
         self.v, self.d, self.s, self.F, self.B = v, d, s, F, B
         a = 1.0 - dt * const.aero_slope_kN_per_mps / const.m_eq_t
         b = dt / const.m_eq_t
@@ -196,6 +208,7 @@ class MPCProblem:
             d[1:] <= d_max_m + h_c_s * v[1:] + e3,                # soft desired gap (eq. 7k)
             s[1:] >= 0,                                           # never past an active stop line
             s[1:] - e4 <= stop_tolerance_m,                       # close to the line (eq. 8d)
+            short >= p["v_kin"] - v[N],
         ]
         for d_from, v_from, slope in const.stop_chords:           # can still stop at the line
             cons.append(v[N] <= v_from + slope * (s[N] - d_from))
@@ -263,6 +276,7 @@ class MPCProblem:
             p["w_stop"] * cp.sum_squares(e4),
             cp.sum_squares(p["w_ref_sqrt"] * v[1:] - p["v_ref_scaled"]),
             p["w_term"] * cp.square(v[N]) - 2 * p["w_term_v"] * v[N] + p["w_term_c"],
+            p["w_kin"] * short + SHORT_CURVATURE_KJ * cp.square(short),
         ]
         self.e = (e2, e3, e4)
         self.constraints = cons
@@ -302,6 +316,8 @@ class MPCProblem:
         _put(p["w_term_v"], w_t * float(inst.v_term_mps))
         _put(p["w_term_c"], w_t * float(inst.v_term_mps) ** 2)
         _put(p["w_restart"], float(inst.w_restart))
+        _put(p["w_kin"], max(float(getattr(inst, "w_kinetic", 0.0)), 0.0))
+        _put(p["v_kin"], float(inst.v_term_mps))
         _put(p["c"], -dt / self.const.m_eq_t * (np.asarray(inst.resist_kN, float) + self.const.aero_offset_kN))
         for key in ("x00", "x10", "x01", "alpha", "beta", "gamma"):
             _put(p[key], getattr(inst, key))

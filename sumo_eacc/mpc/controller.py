@@ -127,6 +127,16 @@ def _resolve_solver(settings: MPCSettings) -> tuple[str, str]:
     return name, "qcqp"
 
 
+def braking_envelope(distance_m: np.ndarray, limit_mps: np.ndarray, decel_mps2: float) -> np.ndarray:
+    """The speed limit at each knot lowered to what still reaches every later (lower) limit
+    braking at ``decel_mps2``: env_i = min(lim_i, √(env_{i+1}² + 2 b (s_{i+1} − s_i)))."""
+    d = np.asarray(distance_m, float)
+    env = np.asarray(limit_mps, float).copy()
+    for i in range(len(env) - 2, -1, -1):
+        env[i] = min(env[i], float(np.sqrt(env[i + 1] ** 2 + 2.0 * decel_mps2 * max(d[i + 1] - d[i], 0.0))))
+    return env
+
+
 class MPCController:
     """HMPC-EACC (``formulation="hmpc"``) or the baseline (``"baseline"``); one instance per bus."""
 
@@ -276,7 +286,11 @@ class MPCController:
         else:
             prev_v = np.full(N + 1, v0)
         pos = np.concatenate([[0.0], np.cumsum(dt / 2 * (prev_v[:-1] + prev_v[1:]))])
-        limits = np.minimum(obs.speed_limit_at(pos[1:]), s.max_speed_mps)
+        # the limits ahead, lowered where a lower limit follows within comfortable braking
+        # (a bus at 13.9 m/s saw a drop to 8.3 m/s only 22 m before it, inside its 1.6 s
+        # horizon, and could not brake for it: level-3 fallbacks)
+        envelope = braking_envelope(obs.profile_distance_m, obs.profile_speed_limit_mps, s.comfort_decel_mps2)
+        limits = np.minimum(np.interp(pos[1:], obs.profile_distance_m, envelope), s.max_speed_mps)
         v_cap = float(min(obs.speed_limit_at(np.array([0.0]))[0], s.max_speed_mps))
         # the grade over each step: the mean of its start and end grade, the rule by which the fuel
         # accounting charges each trace step (cosim.accounting.step_mean_grade, SUMO's getSlope at
@@ -329,16 +343,25 @@ class MPCController:
         # the leader it follows
         v_goal = min(v_ref, v_cap, float(vp[-1])) if following else min(v_ref, v_cap)
         w_term, v_term, w_restart = self._cost_to_go(v0, v_goal, s0)
+        w_kinetic = self._kinetic_to_go(v0, v_term) if w_term > 0.0 else 0.0
         inst = Instance(
             v0_mps=v0, d0_m=d0, s0_m=s0, f_prev_kN=self.f_applied_kN, n_prev=self.n_applied,
             vp_mps=vp, v_min_mps=np.zeros(N), v_max_mps=np.maximum(limits, 0.1),
             v_ref_mps=np.full(N, min(v_ref, v_cap)), resist_kN=resist_kN,
             x00=g["x00"], x10=g["x10"], x01=g["x01"], alpha=g["alpha"], beta=g["beta"], gamma=g["gamma"],
             ft_max_kN=g["ft_max_kN"], p_max_kW=g["p_max_kW"], w_gap=w_gap, w_stop=w_stop, w_ref=w_ref,
-            w_term=w_term, v_term_mps=v_term, w_restart=w_restart, gear_index=gears)
+            w_term=w_term, v_term_mps=v_term, w_restart=w_restart, w_kinetic=w_kinetic, gear_index=gears)
         if self.problem.shape.power_form == "qp":
             self._seed_cuts(inst, prev_v, g)
         return inst, mode, stop, float(min(v_ref, v_cap))
+
+    def _kinetic_to_go(self, v0: float, v_term: float) -> float:
+        """w_kinetic [kJ per m/s]: the fuel of the kinetic energy still to buy after the horizon,
+        per m/s of speed short of v_term, m_eq v̄ / (η_max η_trans), v̄ = (v0 + v_term)/2 (see
+        :meth:`_cost_to_go`)."""
+        p = self.model.params
+        eta = float(self.model.engine.max_efficiency()) * p.transmission_efficiency
+        return self.const.m_eq_t * 0.5 * (v0 + v_term) / eta
 
     def _cost_to_go(self, v0: float, v_goal: float, s0: float) -> tuple[float, float, float]:
         """Terminal cost-to-go of the tracking term: (w_term, v_term, w_restart).
@@ -357,6 +380,14 @@ class MPCController:
         controller that ends the horizon with the engine off while below v_term still owes the
         restart: ζ2 (1 − n_{N−1}). While following, ζ6 is off inside the horizon (paper) but the
         cost-to-go keeps it: a bus behind a leader that drives away must still catch up.
+
+        V prices the time the tail needs, not the fuel it burns: the tail's acceleration to
+        v_term looked free, so accelerating inside the horizon (real fuel) always lost against
+        deferring it to the tail, and every MPC settled 3-4 m/s below its reference (free road,
+        13.9 m/s limit: HMPC 9.5, baseline 10.75 m/s; trip times 23-35 % over SUMO's driver).
+        The builder therefore adds the fuel of the kinetic energy the tail must still buy,
+        w_kinetic · max(0, v_term − v_N) (:meth:`_kinetic_to_go`): accelerating now or later
+        then costs the same fuel, and the tracking decides. Both terms exist only below v_term.
         """
         s = self.settings
         v_term = v_goal if s0 >= FAR_M else min(v_goal, float(np.sqrt(2.0 * s.comfort_decel_mps2 * s0)))

@@ -5,6 +5,7 @@ import pytest
 
 from sumo_eacc.bus.fuel import evaluate_trace
 from sumo_eacc.bus.model import load_bus_model
+from sumo_eacc.mpc import solvers
 from sumo_eacc.mpc.controller import make_controller
 from sumo_eacc.mpc.observation import Observation
 
@@ -165,8 +166,11 @@ def test_baseline_default_equals_clarabel_on_the_paper_qcqp(kind):
         obs = observation(kind, seed=seed)
         inst, *_ = fast.build_instance(obs)
         plan, res = fast.solve_instance(inst.copy(), None)
-        _, r_ref = ref.solve_instance(inst.copy(), None)
-        assert res.usable and r_ref.usable
+        # the reference at tight tolerances (at CLARABEL's defaults its plan of the "red"
+        # instance broke a constraint by 0.0066 once the kinetic cost-to-go joined the objective)
+        ref.problem.set(inst.copy())
+        r_ref = solvers.solve(ref.problem, "CLARABEL", None, tol_feas=1e-10, tol_gap_abs=1e-10, tol_gap_rel=1e-10)
+        assert res.usable and r_ref.usable, (res, r_ref)
         assert np.all(plan.engine_on == 1.0)
         assert abs(res.objective - r_ref.objective) <= 1e-6 * max(1.0, abs(r_ref.objective)), \
             (kind, seed, res.objective, r_ref.objective)
