@@ -27,9 +27,10 @@ What is read (libsumo, per bus and step)
   links without priority stays SUMO's job (the driver's yield speed mode).
 * ``vehicle.getNextLinks(bus)``: the junctions ahead (entry = end of the lane before it, via
   lane, exit lane). The exit of the next junction is *blocked* (``exit_blocked``) when the space
-  behind the last vehicle on the exit lane (and the lanes after it, while the bus would not fit on
-  one) is shorter than the bus plus its minGap and that vehicle is slow (< ``BLOCKER_MPS``); the
-  vehicles already on the bus's via lane ahead of it take their share of that space.
+  behind the most upstream slow vehicle (< ``BLOCKER_MPS``) on the exit lane (and the lanes after
+  it, while the bus would not fit on one), less what the moving vehicles behind it will take when
+  they queue up, is shorter than the bus plus its minGap; the vehicles already on the bus's via
+  lane ahead of it take their share of that space too.
 
 What it answers (``JunctionGuard.stop``)
 ----------------------------------------
@@ -42,6 +43,11 @@ could stop there comfortably when the block was first seen (``spat.could_stop`` 
 leader. The stop enters the controller as an observation it already understands: a red light of
 kind ``junction`` at that distance (``JunctionStop.as_light``; never part of the green wave); the
 safety supervisor caps the speed so the bus can still halt there.
+
+A leader SUMO reports on an internal lane of that junction other than the bus's own via lane
+(``is_link_leader``: crossing or merging in front of it, its gap clipped to 0 at the conflict
+point) is, while a junction stop is active, the junction stop's business: ``observe`` then does
+not give it to the controller as a leader to follow (the supervisor still clamps on it).
 
 ``junction_standing_s``: the time a bus stood (speed < 0.1 m/s) with its front on an internal
 lane (edge id ``:...``), from the trace.
@@ -168,6 +174,15 @@ def exit_blocked(free_m: float, blocker_speed_mps: float, need_m: float) -> bool
     return free_m < need_m and blocker_speed_mps < BLOCKER_MPS
 
 
+def is_link_leader(leader_lane: str, bus_lane: str, ahead: JunctionAhead | None) -> bool:
+    """A leader SUMO reports on an internal lane of the junction ahead that is not the bus's own
+    via lane (an MSLink "link leader"): a vehicle crossing or merging in front of the bus before
+    the bus has entered, not one it follows. Its gap is to the conflict point (SUMO clips it at 0:
+    the bus waiting at the line sees 0 m + minGap), below any safe gap a follower keeps."""
+    return (ahead is not None and is_internal(leader_lane) and not is_internal(bus_lane)
+            and junction_of(leader_lane) == ahead.junction_id and leader_lane != ahead.via_lane)
+
+
 def _as_foe(row) -> tuple:
     """(foeId, egoDist, foeDist, egoExitDist, foeExitDist, egoLane, foeLane, egoResponse,
     foeResponse) of libsumo's TraCIJunctionFoe, as a tuple (libsumo) or an object (traci)."""
@@ -190,6 +205,7 @@ class JunctionGuard:
         self._vtype: dict[str, tuple[float, float]] = {}
         self._latched: str | None = None   # junction whose blocked exit the bus stops for
         self._outside: str | None = None   # junction before which the bus waits for a foe
+        self.ahead: JunctionAhead | None = None   # the next junction, as of the last ``stop``
 
     def _length(self, lane: str) -> float:
         got = self._lane_len.get(lane)
@@ -235,23 +251,29 @@ class JunctionGuard:
         return out
 
     def exit_space(self, ahead: JunctionAhead) -> tuple[float, float, str, float]:
-        """(free metres behind the last vehicle after the junction, that vehicle's speed, its
-        id, the metres the bus needs there)."""
+        """(free metres the bus would have after the junction, the speed of the slow vehicle that
+        bounds them, its id, the metres the bus needs there). The space is behind the most
+        upstream slow vehicle on the exit lane (and the lanes after it, while the bus would not fit
+        on them), less what the vehicles between it and the junction will take when they queue
+        up behind it (length + the bus's minGap each), and what the vehicles already on the
+        bus's via lane ahead of it take."""
         V, L = self.sim.vehicle, self.sim.lane
         need = self.length + self.min_gap
-        # vehicles already on the bus's via lane ahead of it go to the same exit first
         for vid in L.getLastStepVehicleIDs(ahead.via_lane):
             if vid != self.veh:
                 need += self._foe_type(vid)[0] + self.min_gap
-        lane, seen = ahead.exit_lane, 0.0
+        lane, seen, queued = ahead.exit_lane, 0.0, 0.0
         for _ in range(4):     # the lanes after the exit while the bus would not fit on them
             ids = [v for v in L.getLastStepVehicleIDs(lane) if v != self.veh]
-            if ids:
-                last = min(ids, key=lambda v: float(V.getLanePosition(v)))
-                back = float(V.getLanePosition(last)) - self._foe_type(last)[0]
-                return seen + back, float(V.getSpeed(last)), last, need
+            ids.sort(key=lambda v: float(V.getLanePosition(v)))        # upstream first
+            for vid in ids:
+                length = self._foe_type(vid)[0]
+                if float(V.getSpeed(vid)) < BLOCKER_MPS:
+                    back = float(V.getLanePosition(vid)) - length
+                    return seen + back - queued, float(V.getSpeed(vid)), vid, need
+                queued += length + self.min_gap   # moving: it queues up behind the slow one
             seen += self._length(lane)
-            if seen >= need:
+            if seen - queued >= need:
                 break
             nxt = [c for c in L.getLinks(lane) if c[0]]
             if len(nxt) != 1:     # a branch: the bus's own continuation is not known here
@@ -262,7 +284,7 @@ class JunctionGuard:
 
     def stop(self, lane: str, lane_pos: float, speed_mps: float) -> JunctionStop | None:
         """Where the bus front must halt now (None: nothing to respect)."""
-        ahead = self.next_junction(lane, lane_pos)
+        ahead = self.ahead = self.next_junction(lane, lane_pos)
         best = foe_stop(self.foes(speed_mps), self.dt, speed_mps, ahead, self._outside)
         self._outside = (best.junction_id if best is not None and ahead is not None
                          and best.junction_id == ahead.junction_id and best.distance_m == ahead.entry_m

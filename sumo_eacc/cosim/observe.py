@@ -22,7 +22,11 @@ Conventions
   area ahead or before a junction whose exit is blocked is ``Sensed.junction_stop_m`` (NaN: none;
   the reason and the vehicle beside it), and reaches the controller as a red light of kind
   ``junction`` at that distance among ``Observation.lights`` (``ObserverConfig.junction_guard``
-  False: not read, as before issue 20).
+  False: not read, as before issue 20). While such a stop is active before the leader's back, or
+  the leader is one SUMO reports on an internal lane crossing or merging in front of the bus
+  (``Sensed.leader_is_link``: its gap is to the conflict point, 2.6 m for a bus waiting at the
+  line), it is not the Observation's leader: the bus halts before reaching it anyway, and a gap
+  below the safe gap it did not cause made the MPC infeasible (level-3 fallbacks while waiting).
 """
 
 from __future__ import annotations
@@ -33,7 +37,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..mpc.observation import BusStopAhead, LeaderObs, Observation
-from .junction import JunctionGuard, JunctionStop
+from .junction import JunctionGuard, JunctionStop, is_link_leader
 
 from .spat_reader import SpatReader
 
@@ -82,6 +86,7 @@ class Sensed:
     junction_reason: str = ""              # "foe" | "exit" | ""
     junction_vehicle: str = ""             # the foe in the conflict area / the exit's blocker
     junction_id: str = ""
+    leader_is_link: bool = False           # the leader crosses/merges in the junction ahead (junction.is_link_leader)
 
 
 @dataclass
@@ -305,13 +310,20 @@ class Observer:
             if js is not None:
                 st.junction_stop_m, st.junction_reason = js.distance_m, js.reason
                 st.junction_vehicle, st.junction_id = js.vehicle_id, js.junction_id
+            if st.leader_id:
+                st.leader_is_link = is_link_leader(V.getLaneID(st.leader_id), lane, self.junction.ahead)
         return st
 
     def observe(self, now_s: float, st: Sensed | None = None) -> tuple[Observation, Sensed]:
         st = st or self.sense(now_s)
         prof = self._profile
         leader = None
-        if st.leader_id:
+        # a junction stop before the leader's back (or a leader crossing/merging in front of the bus
+        # waiting at a junction) is the junction stop's business (cosim.junction): the bus halts
+        # before that vehicle is reached, so it is no leader to keep the safe gap to in this plan
+        # (the supervisor still clamps on it)
+        if st.leader_id and not (math.isfinite(st.junction_stop_m)
+                                 and (st.leader_is_link or st.junction_stop_m <= st.leader_gap_m)):
             future = None
             if self.cfg.future_steps and self.lead_future is not None:
                 future = self.lead_future(st.leader_id, now_s, self.cfg.future_steps, self.cfg.dt_s)

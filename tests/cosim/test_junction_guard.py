@@ -182,3 +182,12 @@ def test_guard_against_libsumo(tmp_path):
     ex = out["exit"]
     assert ex and all(e[4] == "blk" and e[1] == "WA_0" for e in ex)
     assert min(e[3] for e in ex) < 0.5
+
+
+def test_link_leaders_are_vehicles_crossing_or_merging_in_the_junction_ahead():
+    ahead = J.JunctionAhead("A", 0.1, ":A_3_0", "AE_0", 11.2)
+    assert J.is_link_leader(":A_1_0", "WA_0", ahead)        # merging from the minor road
+    assert not J.is_link_leader(":A_3_0", "WA_0", ahead)    # on the bus's own via lane: a leader
+    assert not J.is_link_leader("AE_0", "WA_0", ahead)      # after the junction: a leader
+    assert not J.is_link_leader(":B_1_0", "WA_0", ahead)    # another junction
+    assert not J.is_link_leader(":A_1_0", ":A_3_0", None)   # the bus is inside already
