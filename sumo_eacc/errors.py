@@ -6,3 +6,8 @@ class InputError(Exception):
 
     The message must be one line and say what is wrong and where.
     """
+
+
+def one_line(text) -> str:
+    """``text`` (an exception, a message) on one line: runs of white space become one space."""
+    return " ".join(str(text).split())

@@ -6,13 +6,10 @@ profile) and raises :class:`~sumo_eacc.errors.InputError` with one line otherwis
 ``validate_in_sim`` checks, once SUMO runs and the bus has departed, that the expected lights and
 bus stops are really on the bus's route.
 
-SUMO's inputs are read the way SUMO reads them: a configuration with any root element
-(``<configuration>``, ``<sumoConfiguration>``), SUMO's option synonyms, comma-separated file
-lists relative to the configuration's folder, gzipped files (recognized by content), ``<include
-href=...>``, vehicles/trips/flows of every kind (number, period, vehsPerHour, probability, end),
-vTypes and vTypeDistributions. What cannot be known before SUMO runs (which instance of a flow
-gets a bus vType from a distribution) is decided at departure from libsumo
-(``Scenario.request_for``).
+SUMO's inputs are read the way SUMO reads them (:mod:`sumo_eacc.sumo_inputs`: configuration
+roots and option synonyms, file lists, gzip by content, ``<include>``, flows and vType
+distributions). What cannot be known before SUMO runs (which instance of a flow gets a bus vType
+from a distribution) is decided at departure from libsumo (``Scenario.request_for``).
 
 Which buses are controlled: ``--bus ID`` (a vehicle, or a flow: its first instance of vClass
 bus, normally ``ID.0``); ``--buses all`` (every vehicle of vClass bus; ``[bus] line`` narrows it)
@@ -23,15 +20,14 @@ or ``--buses line:ID[,ID]`` (every bus of those ``line`` attributes); without ei
 
 from __future__ import annotations
 
-import gzip
 import math
 import tomllib
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from .config import NETWORKS_DIR, data_dir
-from .errors import InputError
+from .errors import InputError, one_line
+from .sumo_inputs import flow_instances, read_sumocfg, static_vehicles
 
 TOML_NAME = "scenario.toml"
 
@@ -70,7 +66,7 @@ class Scenario:
     expect_lights: tuple[str, ...] = ()
     expect_bus_stops: tuple[str, ...] = ()
     controller_overrides: dict = field(default_factory=dict)
-    vehicles: dict = field(default_factory=dict)   # the static demand: see _static_vehicles
+    vehicles: dict = field(default_factory=dict)   # the static demand: sumo_inputs.static_vehicles
     notes: tuple[str, ...] = ()
 
     def to_dict(self) -> dict:
@@ -116,12 +112,12 @@ class Scenario:
 
         A requested vehicle; a requested flow's first instance ``F.0`` (every instance of F if a
         vTypeDistribution makes only some of them buses); with ``buses_all`` every vehicle and
-        every flow instance that can be a bus of the selected lines (``_flow_instances``).
+        every flow instance that can be a bus of the selected lines (``sumo_inputs.flow_instances``).
         """
         ids: list[str] = []
 
         def instances(f: str) -> list[str]:
-            return [f"{f}.{i}" for i in range(_flow_instances(self.vehicles[f], until_s, step_s))]
+            return [f"{f}.{i}" for i in range(flow_instances(self.vehicles[f], until_s, step_s))]
 
         for b in self.bus_ids:
             d = self.vehicles.get(b)
@@ -137,10 +133,6 @@ class Scenario:
                     continue
                 ids += instances(vid) if d["kind"] == "flow" else [vid]
         return list(dict.fromkeys(ids))
-
-
-def _one_line(text: str) -> str:
-    return " ".join(str(text).split())
 
 
 def _resolve_source(path_or_sumocfg) -> Path:
@@ -171,7 +163,7 @@ def _read_toml(path: Path) -> dict:
     except PermissionError:
         raise InputError(f"{path}: cannot read (permission denied)") from None
     except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"{path}: malformed TOML: {_one_line(exc)}") from None
+        raise InputError(f"{path}: malformed TOML: {one_line(exc)}") from None
     except UnicodeDecodeError:
         raise InputError(f"{path}: not a UTF-8 text file") from None
 
@@ -200,259 +192,6 @@ def _check_schema(path: Path, doc: dict) -> None:
     if "lead" in doc and "id" not in doc["lead"]:
         raise InputError(f"{path}: [lead] needs an id")
 
-
-#: configuration roots SUMO writes; SUMO itself reads a configuration with any root element
-_CFG_ROOTS = ("configuration", "sumoConfiguration")
-#: the options read from a configuration, under every name SUMO accepts there (its synonyms)
-_CFG_OPTIONS = {"net-file": "net-file", "n": "net-file", "net": "net-file",
-                "route-files": "route-files", "r": "route-files", "routes": "route-files",
-                "additional-files": "additional-files", "a": "additional-files", "additional": "additional-files",
-                "begin": "begin", "b": "begin", "end": "end", "e": "end"}
-#: SUMO's built-in vehicle types (used when the route files do not redefine them)
-_DEFAULT_VTYPES = {"DEFAULT_VEHTYPE": "passenger", "DEFAULT_PEDTYPE": "pedestrian",
-                   "DEFAULT_BIKETYPE": "bicycle", "DEFAULT_TAXITYPE": "taxi", "DEFAULT_RAILTYPE": "rail",
-                   "DEFAULT_CONTAINERTYPE": "ignoring"}
-_VEHICLE_TAGS = ("vehicle", "trip", "flow")
-_FLOW_KEYS = ("number", "begin", "end", "period", "vehsPerHour", "perHour", "probability")
-
-
-def _open_xml(path: Path):
-    """A binary stream of an XML file; gzip is recognized by its content, as SUMO does (a
-    gzipped file need not end in ``.gz``)."""
-    fh = open(path, "rb")
-    if fh.read(2) == b"\x1f\x8b":
-        fh.close()
-        return gzip.open(path, "rb")
-    fh.seek(0)
-    return fh
-
-
-def _parse_xml(path: Path, what: str) -> ET.Element:
-    """The whole document (small files: configurations)."""
-    if not path.is_file():
-        raise InputError(f"{what} not found: {path}")
-    try:
-        with _open_xml(path) as fh:
-            return ET.parse(fh).getroot()
-    except PermissionError:
-        raise InputError(f"{path}: cannot read {what} (permission denied)") from None
-    except ET.ParseError as exc:
-        raise InputError(f"{path}: malformed {what} XML: {_one_line(exc)}") from None
-    except (OSError, EOFError) as exc:  # a bad gzip stream
-        raise InputError(f"{path}: cannot read {what}: {_one_line(exc)}") from None
-
-
-def _walk_xml(path: Path, what: str, outer: tuple = (), chain: tuple = ()):
-    """``(ancestors, element)`` at the end of every element of ``path``, streaming (memory stays
-    small on big files); ``ancestors`` are the open elements above it, root first.
-
-    SUMO's ``<include href="FILE"/>`` (FILE relative to the including file) is read in place:
-    the included file's root is transparent, so its children sit where the include was.
-    """
-    if not path.is_file():
-        raise InputError(f"{what} not found: {path}")
-    if path in chain:
-        raise InputError(f"{chain[-1]}: <include> loop through {path.name}")
-    stack: list[ET.Element] = list(outer)
-    top = None                     # this file's root element
-    try:
-        with _open_xml(path) as fh:
-            for event, el in ET.iterparse(fh, events=("start", "end")):
-                if event == "start":
-                    if top is None:
-                        top = el
-                        if outer:      # an included file: its root is transparent
-                            continue
-                    if el.tag == "include" and el.get("href"):
-                        inc = Path(el.get("href")).expanduser()
-                        inc = inc if inc.is_absolute() else (path.parent / inc).resolve()
-                        if not inc.is_file():
-                            raise InputError(f"{path}: included file not found: {inc}")
-                        yield from _walk_xml(inc, what, tuple(stack), chain + (path,))
-                    stack.append(el)
-                    continue
-                if el is top and outer:
-                    continue
-                stack.pop()
-                yield stack, el
-                if len(stack) <= (len(outer) if outer else 1):
-                    top.clear()        # streaming: a finished child of the root is not kept
-    except PermissionError:
-        raise InputError(f"{path}: cannot read {what} (permission denied)") from None
-    except ET.ParseError as exc:
-        raise InputError(f"{path}: malformed {what} XML: {_one_line(exc)}") from None
-    except (OSError, EOFError) as exc:  # a bad gzip stream
-        raise InputError(f"{path}: cannot read {what}: {_one_line(exc)}") from None
-
-
-def _cfg_files(cfg: Path, value: str) -> list[Path]:
-    """A file-list option: comma-separated (SUMO 1.28 splits on commas only), relative to the
-    configuration's folder."""
-    files: list[Path] = []
-    for item in value.split(","):
-        if item.strip():
-            f = Path(item.strip()).expanduser()
-            files.append(f if f.is_absolute() else (cfg.parent / f).resolve())
-    return files
-
-
-def _sumo_time(text: str | None) -> float | None:
-    """A SUMO time value: seconds, or ``[[D:]H:]M:S``; None if it is not one."""
-    if text is None:
-        return None
-    try:
-        parts = [float(p) for p in str(text).strip().split(":")]
-    except ValueError:
-        return None
-    if not 1 <= len(parts) <= 4 or not all(math.isfinite(p) for p in parts):
-        return None
-    seconds = 0.0
-    for p, unit in zip(reversed(parts), (1.0, 60.0, 3600.0, 86400.0)):
-        seconds += p * unit
-    return seconds
-
-
-def _read_sumocfg(cfg: Path) -> tuple[Path, list[Path], list[Path], float | None]:
-    """(net, route files, additional files, end) of a SUMO configuration, read the way SUMO reads
-    one: any root element (``<configuration>``, ``<sumoConfiguration>``), options at any depth
-    (``<input>`` sections or none) as ``value=`` or ``v=``, SUMO's synonyms (``n``, ``net``, ``r``,
-    ``a``, ...), comma-separated file lists relative to the configuration's folder, gzipped
-    files."""
-    root = _parse_xml(cfg, "sumocfg")
-    opts: dict[str, str] = {}
-    for el in root.iter():
-        name = _CFG_OPTIONS.get(el.tag)
-        value = el.get("value", el.get("v"))
-        if el is not root and name and value is not None:
-            opts[name] = value
-    nets = _cfg_files(cfg, opts.get("net-file", ""))
-    if not nets and root.tag not in _CFG_ROOTS:
-        raise InputError(f"{cfg}: not a SUMO configuration (root element <{root.tag}>, no net-file)")
-    if len(nets) != 1:
-        raise InputError(f"{cfg}: needs exactly one net-file, found {len(nets)}")
-    routes = _cfg_files(cfg, opts.get("route-files", ""))
-    adds = _cfg_files(cfg, opts.get("additional-files", ""))
-    for f, what in [(nets[0], "net-file")] + [(r, "route file") for r in routes] + [(a, "additional file") for a in adds]:
-        if not f.is_file():
-            raise InputError(f"{cfg}: {what} not found: {f}")
-    end = None
-    if "end" in opts:
-        end = _sumo_time(opts["end"])
-        if end is None:
-            raise InputError(f"{cfg}: <end value=...> is not a number: {opts['end']!r}")
-    _check_net(nets[0])
-    return nets[0], routes, adds, end
-
-
-def _check_net(net: Path) -> None:
-    """The net must be well-formed XML with root <net> and at least one lane.
-
-    Checked in full (streaming, also gzipped nets) before SUMO starts: SUMO 1.28 (libsumo and
-    the binary alike) segfaults on a well-formed net without edges/lanes, which would kill the
-    Python process with no message.
-    """
-    lanes = 0
-    try:
-        with _open_xml(net) as fh:
-            root = None
-            for event, el in ET.iterparse(fh, events=("start", "end")):
-                if root is None:
-                    root = el
-                    if el.tag != "net":
-                        raise InputError(f"{net}: not a SUMO network (root element <{el.tag}>)")
-                elif event == "end":
-                    lanes += el.tag == "lane"
-                    if el.tag in ("edge", "junction", "tlLogic", "connection"):
-                        root.clear()   # streaming: big OSM nets stay small in memory
-    except ET.ParseError as exc:
-        raise InputError(f"{net}: malformed network XML: {_one_line(exc)}") from None
-    except (OSError, EOFError) as exc:  # unreadable, bad gzip
-        raise InputError(f"{net}: cannot read network: {_one_line(exc)}") from None
-    if lanes == 0:
-        raise InputError(f"{net}: network has no lanes (empty or not a SUMO network)")
-
-
-def _static_vehicles(files: list[Path]) -> dict:
-    """The demand of the route/additional files, as far as it can be known before SUMO runs.
-
-    id -> {"kind" (vehicle|trip|flow), "type", "line", "vclasses" (every vClass the vehicle, or an
-    instance of the flow, can have: a vTypeDistribution gives several), "vclass" (the one vClass,
-    or ``"bus"`` when a bus is possible among several, else the first), "depart" (s; a flow's
-    begin; inf when triggered/unknown) and the flow attributes ``_FLOW_KEYS`` as written. Vehicles, trips and flows are those SUMO inserts: children of the
-    file's root (or of an included file's root), not e.g. a calibrator's flows.
-    """
-    vtypes: dict[str, str] = {}
-    dists: dict[str, list[str]] = {}
-    vehicles: dict[str, dict] = {}
-    for f in files:
-        for ancestors, el in _walk_xml(f, "route file"):
-            tag = el.tag
-            if tag == "vType":
-                vtypes[el.get("id", "")] = el.get("vClass", "passenger")
-                if ancestors and ancestors[-1].tag == "vTypeDistribution":
-                    dists.setdefault(ancestors[-1].get("id", ""), []).append(el.get("id", ""))
-            elif tag == "vTypeDistribution":
-                dists.setdefault(el.get("id", ""), []).extend(el.get("vTypes", "").replace(",", " ").split())
-            elif tag in _VEHICLE_TAGS and len(ancestors) == 1 and el.get("id"):
-                a = el.attrib
-                depart = _sumo_time(a.get("begin", "0") if tag == "flow" else a.get("depart"))
-                vehicles[a["id"]] = {
-                    "kind": tag, "type": a.get("type", "DEFAULT_VEHTYPE"), "line": a.get("line", ""),
-                    "depart": depart if depart is not None else math.inf,
-                    **{k: a.get(k) for k in _FLOW_KEYS},
-                }
-
-    def classes(t: str, seen: frozenset = frozenset()) -> set[str]:
-        if t in seen:
-            return set()
-        if t in dists:
-            return set().union(*(classes(m, seen | {t}) for m in dists[t])) if dists[t] else set()
-        if t in vtypes:
-            return {vtypes[t]}
-        return {_DEFAULT_VTYPES[t]} if t in _DEFAULT_VTYPES else set()
-
-    for d in vehicles.values():
-        vc = set().union(*(classes(t.strip()) for t in d["type"].split(",") if t.strip()))
-        d["vclasses"] = tuple(sorted(vc))
-        d["vclass"] = "bus" if "bus" in vc else (d["vclasses"][0] if vc else "")
-    return vehicles
-
-
-def _flow_instances(d: dict, until_s: float, step_s: float) -> int:
-    """How many instances (``F.0``, ``F.1``, ...) a flow can insert before ``until_s``: exact for
-    ``number`` and a fixed ``period``/``vehsPerHour``, a generous upper bound for random flows
-    (``probability``, ``period="exp(rate)"``). Unreadable values count as one instance (SUMO
-    itself then says what is wrong)."""
-    def num(key):
-        try:
-            x = float(d.get(key))
-        except (TypeError, ValueError):
-            return None
-        return x if math.isfinite(x) else None
-
-    if num("number") is not None:
-        return max(0, int(num("number")))
-    begin = _sumo_time(d.get("begin")) or 0.0
-    end = _sumo_time(d.get("end"))
-    span = max(0.0, min(until_s, end if end is not None else math.inf) - begin)
-    period = str(d.get("period") or "").strip()
-    if period.startswith("exp(") and period.endswith(")"):
-        try:
-            rate = float(period[4:-1])
-        except ValueError:
-            return 1
-        return int(2.0 * rate * span) + 10
-    p = num("period")
-    for key in ("vehsPerHour", "perHour"):
-        if p is None and num(key):
-            p = 3600.0 / num(key)
-    if p is not None and p > 0:
-        return int(span / p) + 2
-    if num("probability") is not None:
-        return int(span / step_s) + 2
-    return 1
-
-
 def parse_buses(value: str | None) -> tuple[bool, tuple[str, ...]]:
     """``--buses VALUE`` -> (buses_all, lines): ``all``, or ``line:ID[,ID...]`` (the ``line``
     attribute of the vehicles/flows)."""
@@ -479,6 +218,34 @@ def _some_ids(vehicles: dict, k: int = 5) -> str:
     return f"; {what} there: {shown}" + (f" and {len(pool) - k} more" if len(pool) > k else "")
 
 
+def _source_settings(src: Path) -> dict:
+    """What a scenario.toml (checked against ``_SCHEMA``) or a bare configuration says before its
+    SUMO files are read: the sumocfg, name, until_s (None: the configuration's end), the bus and
+    lead selections, the expectations and the controller overrides."""
+    if src.suffix == ".toml":
+        doc = _read_toml(src)
+        _check_schema(src, doc)
+        sc = doc.get("scenario", {})
+        cfg = (src.parent / sc["sumocfg"]).resolve()
+        if not cfg.is_file():
+            raise InputError(f"{src}: sumocfg not found: {cfg}")
+        bus, lead, expect = doc.get("bus", {}), doc.get("lead", {}), doc.get("expect", {})
+        return {"sumocfg": cfg, "name": sc.get("name") or src.parent.name,
+                "description": sc.get("description", ""), "until_s": sc.get("until_s"),
+                "bus_ids": list(bus.get("ids", [])), "line": bus.get("line", ""),
+                "lead_id": lead.get("id"), "lead_profile_rel": lead.get("profile", ""),
+                "lead_obey_lights": bool(lead.get("obey_lights", False)),
+                "expect_lights": tuple(expect.get("lights", ())),
+                "expect_bus_stops": tuple(expect.get("bus_stops", ())),
+                "controller_overrides": dict(doc.get("controller", {}))}
+    if src.suffix == ".sumocfg" or src.name.endswith(".sumo.cfg"):
+        return {"sumocfg": src, "name": src.name.split(".")[0],
+                "description": f"bare SUMO configuration {src.name}", "until_s": None,
+                "bus_ids": [], "line": "", "lead_id": None, "lead_profile_rel": "", "lead_obey_lights": False,
+                "expect_lights": (), "expect_bus_stops": (), "controller_overrides": {}}
+    raise InputError(f"{src}: not a scenario.toml or .sumocfg")
+
+
 def load_scenario(path_or_sumocfg, bus: str | None = None, buses_all: bool = False,
                   bus_lines: tuple[str, ...] = ()) -> Scenario:
     """Load and validate a scenario folder / scenario.toml / .sumocfg (see module doc).
@@ -492,39 +259,12 @@ def load_scenario(path_or_sumocfg, bus: str | None = None, buses_all: bool = Fal
         raise InputError("give either --bus ID or --buses, not both")
     src = _resolve_source(path_or_sumocfg)
     notes: list[str] = []
-    if src.suffix == ".toml":
-        doc = _read_toml(src)
-        _check_schema(src, doc)
-        sc = doc.get("scenario", {})
-        cfg = (src.parent / sc["sumocfg"]).resolve()
-        if not cfg.is_file():
-            raise InputError(f"{src}: sumocfg not found: {cfg}")
-        name = sc.get("name") or src.parent.name
-        description = sc.get("description", "")
-        until = sc.get("until_s")
-        bus_sec = doc.get("bus", {})
-        bus_ids = list(bus_sec.get("ids", []))
-        line = bus_sec.get("line", "")
-        lead = doc.get("lead", {})
-        lead_id = lead.get("id")
-        lead_rel = lead.get("profile", "")
-        lead_obey = bool(lead.get("obey_lights", False))
-        expect = doc.get("expect", {})
-        lights = tuple(expect.get("lights", ()))
-        stops = tuple(expect.get("bus_stops", ()))
-        overrides = dict(doc.get("controller", {}))
-    elif src.suffix == ".sumocfg" or src.name.endswith(".sumo.cfg"):
-        cfg = src
-        name = src.name.split(".")[0]
-        description = f"bare SUMO configuration {src.name}"
-        until = None
-        bus_ids, line, lead_id, lead_rel, lead_obey = [], "", None, "", False
-        lights, stops, overrides = (), (), {}
-    else:
-        raise InputError(f"{src}: not a scenario.toml or .sumocfg")
+    s = _source_settings(src)
+    cfg, until, bus_ids, line = s["sumocfg"], s["until_s"], s["bus_ids"], s["line"]
+    lead_id, lead_rel = s["lead_id"], s["lead_profile_rel"]
 
-    net, routes, adds, cfg_end = _read_sumocfg(cfg)
-    vehicles = _static_vehicles(routes + adds)
+    net, routes, adds, cfg_end = read_sumocfg(cfg)
+    vehicles = static_vehicles(routes + adds)
     lines = bus_lines or ((line,) if line else ())
 
     def known(vid: str) -> bool:
@@ -592,12 +332,12 @@ def load_scenario(path_or_sumocfg, bus: str | None = None, buses_all: bool = Fal
         raise InputError(f"{src.name}: until_s must be in (0, 1e6], got {until}")
 
     return Scenario(
-        name=name, description=description, source=src, folder=src.parent, sumocfg=cfg,
+        name=s["name"], description=s["description"], source=src, folder=src.parent, sumocfg=cfg,
         net_file=net, route_files=tuple(routes), additional_files=tuple(adds), until_s=until,
         bus_ids=tuple(bus_ids), buses_all=buses_all, bus_lines=tuple(lines), lead_id=lead_id,
-        lead_profile=lead_profile, lead_profile_rel=lead_rel, lead_obey_lights=lead_obey, expect_lights=tuple(lights),
-        expect_bus_stops=tuple(stops), controller_overrides=overrides, vehicles=vehicles,
-        notes=tuple(notes),
+        lead_profile=lead_profile, lead_profile_rel=lead_rel, lead_obey_lights=s["lead_obey_lights"],
+        expect_lights=s["expect_lights"], expect_bus_stops=s["expect_bus_stops"],
+        controller_overrides=s["controller_overrides"], vehicles=vehicles, notes=tuple(notes),
     )
 
 
@@ -609,7 +349,7 @@ def load_profile(path: Path):
     try:
         df = pd.read_csv(path, comment="#")
     except Exception as exc:  # noqa: BLE001 - any parse problem is bad input
-        raise InputError(f"{path}: cannot read speed profile: {_one_line(exc)}") from None
+        raise InputError(f"{path}: cannot read speed profile: {one_line(exc)}") from None
     for col in ("time_s", "speed_mps"):
         if col not in df.columns:
             raise InputError(f"{path}: speed profile needs a '{col}' column")

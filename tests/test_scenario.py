@@ -10,7 +10,8 @@ import pytest
 
 from sumo_eacc.config import NETWORKS_DIR
 from sumo_eacc.errors import InputError
-from sumo_eacc.scenario import _flow_instances, load_scenario, parse_buses
+from sumo_eacc.scenario import load_scenario, parse_buses
+from sumo_eacc.sumo_inputs import flow_instances
 
 CORRIDOR = NETWORKS_DIR / "paper_corridor"
 
@@ -244,13 +245,13 @@ def test_ids_named_before_sumo_starts(tmp_path):
 
 
 def test_flow_instance_bounds():
-    assert _flow_instances({"number": "7", "end": "10"}, 5.0, 0.2) == 7
-    assert _flow_instances({"begin": "0", "end": "100", "period": "30"}, 1e6, 0.2) >= 4   # 0, 30, 60, 90
-    assert _flow_instances({"begin": "0", "period": "30"}, 60.0, 0.2) >= 3
-    assert _flow_instances({"begin": "0", "end": "3600", "vehsPerHour": "120"}, 60.0, 0.2) >= 3
-    assert _flow_instances({"begin": "0", "end": "10", "probability": "0.5"}, 60.0, 0.2) >= 51
-    assert _flow_instances({"begin": "0", "end": "100", "period": "exp(0.1)"}, 1e6, 0.2) > 10
-    assert _flow_instances({"period": "soon"}, 60.0, 0.2) == 1
+    assert flow_instances({"number": "7", "end": "10"}, 5.0, 0.2) == 7
+    assert flow_instances({"begin": "0", "end": "100", "period": "30"}, 1e6, 0.2) >= 4   # 0, 30, 60, 90
+    assert flow_instances({"begin": "0", "period": "30"}, 60.0, 0.2) >= 3
+    assert flow_instances({"begin": "0", "end": "3600", "vehsPerHour": "120"}, 60.0, 0.2) >= 3
+    assert flow_instances({"begin": "0", "end": "10", "probability": "0.5"}, 60.0, 0.2) >= 51
+    assert flow_instances({"begin": "0", "end": "100", "period": "exp(0.1)"}, 1e6, 0.2) > 10
+    assert flow_instances({"period": "soon"}, 60.0, 0.2) == 1
 
 
 def test_no_bus_is_one_line(tmp_path):

@@ -15,7 +15,7 @@ parameter          how
 
 The variant's files go into one folder: a configuration that points at the original files,
 plus modified copies of only the files that change. Files are read as the scenario reader
-reads them (``sumo_eacc.scenario``): gzip recognized by content, ``<include href>`` inlined
+reads them (``sumo_eacc.sumo_inputs``): gzip recognized by content, ``<include href>`` inlined
 into a modified copy (so it does not depend on where it is written), SUMO's option synonyms in
 the configuration; which vehicles are buses is the scenario reader's decision
 (``Scenario.vehicles``: vType, vTypeDistribution, default types).
@@ -30,7 +30,7 @@ from pathlib import Path
 
 from ..errors import InputError
 from ..provenance import atomic_write
-from ..scenario import _CFG_OPTIONS, _open_xml, _parse_xml   # read-only use of the scenario reader
+from ..sumo_inputs import CFG_OPTIONS, open_xml, parse_xml
 
 VARIANT_KEYS = ("dwell_s", "offset_shift_s", "demand_scale")
 _VEHICLE_TAGS = ("vehicle", "trip", "flow")
@@ -52,7 +52,7 @@ def _inline_includes(root: ET.Element, path: Path, chain: tuple = ()) -> ET.Elem
             inc = inc if inc.is_absolute() else (path.parent / inc).resolve()
             if inc in chain or inc == path:
                 raise InputError(f"{path}: <include> loop through {inc.name}")
-            sub = _inline_includes(_parse_xml(inc, "included file"), inc, chain + (path,))
+            sub = _inline_includes(parse_xml(inc, "included file"), inc, chain + (path,))
             parent.remove(el)
             for j, child in enumerate(list(sub)):
                 parent.insert(i + j, child)
@@ -60,7 +60,7 @@ def _inline_includes(root: ET.Element, path: Path, chain: tuple = ()) -> ET.Elem
 
 
 def _parse(path: Path, what: str) -> ET.ElementTree:
-    return ET.ElementTree(_inline_includes(_parse_xml(path, what), path))
+    return ET.ElementTree(_inline_includes(parse_xml(path, what), path))
 
 
 def _write_xml(tree: ET.ElementTree, path: Path) -> None:
@@ -140,7 +140,7 @@ def _shifted_programs(scenario, shift: float, path: Path) -> str:
     """The additional file re-loading every light's active program with its offset shifted."""
     active: dict[str, ET.Element] = {}   # tls id -> its last tlLogic in SUMO's load order
     for f in (scenario.net_file, *scenario.additional_files):
-        with _open_xml(f) as fh:
+        with open_xml(f) as fh:
             for _, el in ET.iterparse(fh, events=("end",)):
                 if el.tag == "tlLogic" and el.get("id"):
                     active[el.get("id")] = copy.deepcopy(el)
@@ -162,12 +162,12 @@ def _shifted_programs(scenario, shift: float, path: Path) -> str:
 def _variant_sumocfg(scenario, route_files, add_files, scale, path: Path) -> None:
     """The scenario's configuration with its file options pointing at the original or modified
     files (SUMO's synonyms replaced by the option names) and, with ``scale``, ``<scale>``."""
-    cfg_root = _parse_xml(scenario.sumocfg, "sumocfg")
+    cfg_root = parse_xml(scenario.sumocfg, "sumocfg")
     base = scenario.sumocfg.parent
     file_opts = {"net-file": [scenario.net_file], "route-files": route_files, "additional-files": add_files}
     for parent in list(cfg_root.iter()):
         for el in list(parent):
-            name = _CFG_OPTIONS.get(el.tag)
+            name = CFG_OPTIONS.get(el.tag)
             value = el.get("value", el.get("v"))
             if name in _FILE_OPTIONS or (el.tag == "scale" and scale is not None):
                 parent.remove(el)     # written anew below

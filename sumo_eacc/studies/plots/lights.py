@@ -1,6 +1,6 @@
 """Signal phases and bus stops along a vehicle's route, from the net and additional files
 (package doc: fixed-time programs evaluated exactly, other programs as the trace observed
-them). Files are read as the scenario reader reads them (gzip by content)."""
+them). Files are read as the scenario reader reads them (``sumo_inputs``: gzip by content)."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ...scenario import _CFG_OPTIONS, _cfg_files, _open_xml as _open_stream   # read-only use
+from ...sumo_inputs import CFG_OPTIONS, cfg_files, open_xml
 from .common import with_route_pos
 
 
@@ -44,9 +44,9 @@ class StopMark:
 
 
 
-def _open_xml(path: Path):
+def _xml_root(path: Path):
     """The root element of an XML file (gzip recognized by its content)."""
-    with _open_stream(Path(path)) as fh:
+    with open_xml(Path(path)) as fh:
         return ET.parse(fh).getroot()
 
 
@@ -56,7 +56,7 @@ def _programs(files: list[Path]) -> dict[str, dict]:
     progs: dict[str, dict] = {}
     for f in files:
         try:
-            root = _open_xml(f)
+            root = _xml_root(f)
         except (OSError, ET.ParseError):
             continue
         for tl in root.iter("tlLogic"):
@@ -70,7 +70,7 @@ def _tls_links(net_file: Path) -> dict[tuple[str, str, str], int]:
     """(tls, from edge, to edge) -> link index, from the net's connections."""
     out: dict[tuple[str, str, str], int] = {}
     try:
-        root = _open_xml(net_file)
+        root = _xml_root(net_file)
     except (OSError, ET.ParseError):
         return out
     for c in root.iter("connection"):
@@ -183,7 +183,7 @@ def bus_stop_marks(bus: pd.DataFrame, additional_files=()) -> list[StopMark]:
     stops = []
     for f in additional_files:
         try:
-            root = _open_xml(Path(f))
+            root = _xml_root(Path(f))
         except (OSError, ET.ParseError):
             continue
         for bs in root.iter("busStop"):
@@ -203,17 +203,17 @@ def sumocfg_files(sumocfg) -> tuple[Path | None, list[Path]]:
     """(net file, additional files) named by a SUMO configuration (relative to its folder; SUMO's
     option synonyms), or (None, []) when it cannot be read."""
     try:
-        root = _open_xml(Path(sumocfg))
+        root = _xml_root(Path(sumocfg))
     except (OSError, EOFError, ET.ParseError, TypeError):
         return None, []
     cfg = Path(sumocfg)
     net, adds = None, []
     for el in root.iter():
-        name = _CFG_OPTIONS.get(el.tag)
+        name = CFG_OPTIONS.get(el.tag)
         value = el.get("value", el.get("v"))
         if el is root or not value or name not in ("net-file", "additional-files"):
             continue
-        paths = _cfg_files(cfg, value)
+        paths = cfg_files(cfg, value)
         if name == "net-file" and paths:
             net = paths[0]
         elif name == "additional-files":
