@@ -16,6 +16,7 @@ from __future__ import annotations
 import gzip
 import math
 import xml.etree.ElementTree as ET
+from contextlib import contextmanager
 from pathlib import Path
 
 from .errors import InputError, one_line
@@ -47,19 +48,35 @@ def open_xml(path: Path):
     return fh
 
 
-def parse_xml(path: Path, what: str) -> ET.Element:
-    """The whole document (small files: configurations)."""
-    if not path.is_file():
-        raise InputError(f"{what} not found: {path}")
+@contextmanager
+def reading(path: Path, what: str):
+    """Around the reading of ``path`` (a ``what``): an unreadable file, malformed XML or a bad
+    gzip stream becomes an InputError with one line."""
     try:
-        with open_xml(path) as fh:
-            return ET.parse(fh).getroot()
+        yield
     except PermissionError:
         raise InputError(f"{path}: cannot read {what} (permission denied)") from None
     except ET.ParseError as exc:
         raise InputError(f"{path}: malformed {what} XML: {one_line(exc)}") from None
     except (OSError, EOFError) as exc:  # a bad gzip stream
         raise InputError(f"{path}: cannot read {what}: {one_line(exc)}") from None
+
+
+def parse_xml(path: Path, what: str) -> ET.Element:
+    """The whole document (small files: configurations)."""
+    if not path.is_file():
+        raise InputError(f"{what} not found: {path}")
+    with reading(path, what), open_xml(path) as fh:
+        return ET.parse(fh).getroot()
+
+
+def include_path(el: ET.Element, path: Path) -> Path | None:
+    """The file an ``<include href="FILE"/>`` element of ``path`` names (FILE relative to the
+    including file), or None if ``el`` is not one."""
+    if el.tag != "include" or not el.get("href"):
+        return None
+    inc = Path(el.get("href")).expanduser()
+    return inc if inc.is_absolute() else (path.parent / inc).resolve()
 
 
 def walk_xml(path: Path, what: str, outer: tuple = (), chain: tuple = ()):
@@ -75,34 +92,26 @@ def walk_xml(path: Path, what: str, outer: tuple = (), chain: tuple = ()):
         raise InputError(f"{chain[-1]}: <include> loop through {path.name}")
     stack: list[ET.Element] = list(outer)
     top = None                     # this file's root element
-    try:
-        with open_xml(path) as fh:
-            for event, el in ET.iterparse(fh, events=("start", "end")):
-                if event == "start":
-                    if top is None:
-                        top = el
-                        if outer:      # an included file: its root is transparent
-                            continue
-                    if el.tag == "include" and el.get("href"):
-                        inc = Path(el.get("href")).expanduser()
-                        inc = inc if inc.is_absolute() else (path.parent / inc).resolve()
-                        if not inc.is_file():
-                            raise InputError(f"{path}: included file not found: {inc}")
-                        yield from walk_xml(inc, what, tuple(stack), chain + (path,))
-                    stack.append(el)
-                    continue
-                if el is top and outer:
-                    continue
-                stack.pop()
-                yield stack, el
-                if len(stack) <= (len(outer) if outer else 1):
-                    top.clear()        # streaming: a finished child of the root is not kept
-    except PermissionError:
-        raise InputError(f"{path}: cannot read {what} (permission denied)") from None
-    except ET.ParseError as exc:
-        raise InputError(f"{path}: malformed {what} XML: {one_line(exc)}") from None
-    except (OSError, EOFError) as exc:  # a bad gzip stream
-        raise InputError(f"{path}: cannot read {what}: {one_line(exc)}") from None
+    with reading(path, what), open_xml(path) as fh:
+        for event, el in ET.iterparse(fh, events=("start", "end")):
+            if event == "start":
+                if top is None:
+                    top = el
+                    if outer:      # an included file: its root is transparent
+                        continue
+                inc = include_path(el, path)
+                if inc is not None:
+                    if not inc.is_file():
+                        raise InputError(f"{path}: included file not found: {inc}")
+                    yield from walk_xml(inc, what, tuple(stack), chain + (path,))
+                stack.append(el)
+                continue
+            if el is top and outer:
+                continue
+            stack.pop()
+            yield stack, el
+            if len(stack) <= (len(outer) if outer else 1):
+                top.clear()        # streaming: a finished child of the root is not kept
 
 
 def cfg_files(cfg: Path, value: str) -> list[Path]:
@@ -132,6 +141,19 @@ def sumo_time(text: str | None) -> float | None:
     return seconds
 
 
+def cfg_options(root: ET.Element) -> dict[str, str]:
+    """The options of a configuration's root element that ``CFG_OPTIONS`` names, under their
+    option names: at any depth (``<input>`` sections or none), ``value=`` or ``v=``, the last
+    one given wins."""
+    opts: dict[str, str] = {}
+    for el in root.iter():
+        name = CFG_OPTIONS.get(el.tag)
+        value = el.get("value", el.get("v"))
+        if el is not root and name and value is not None:
+            opts[name] = value
+    return opts
+
+
 def read_sumocfg(cfg: Path) -> tuple[Path, list[Path], list[Path], float | None]:
     """(net, route files, additional files, end) of a SUMO configuration, read the way SUMO reads
     one: any root element (``<configuration>``, ``<sumoConfiguration>``), options at any depth
@@ -139,12 +161,7 @@ def read_sumocfg(cfg: Path) -> tuple[Path, list[Path], list[Path], float | None]
     ``a``, ...), comma-separated file lists relative to the configuration's folder, gzipped
     files."""
     root = parse_xml(cfg, "sumocfg")
-    opts: dict[str, str] = {}
-    for el in root.iter():
-        name = CFG_OPTIONS.get(el.tag)
-        value = el.get("value", el.get("v"))
-        if el is not root and name and value is not None:
-            opts[name] = value
+    opts = cfg_options(root)
     nets = cfg_files(cfg, opts.get("net-file", ""))
     if not nets and root.tag not in CFG_ROOTS:
         raise InputError(f"{cfg}: not a SUMO configuration (root element <{root.tag}>, no net-file)")
@@ -172,22 +189,17 @@ def check_net(net: Path) -> None:
     Python process with no message.
     """
     lanes = 0
-    try:
-        with open_xml(net) as fh:
-            root = None
-            for event, el in ET.iterparse(fh, events=("start", "end")):
-                if root is None:
-                    root = el
-                    if el.tag != "net":
-                        raise InputError(f"{net}: not a SUMO network (root element <{el.tag}>)")
-                elif event == "end":
-                    lanes += el.tag == "lane"
-                    if el.tag in ("edge", "junction", "tlLogic", "connection"):
-                        root.clear()   # streaming: big OSM nets stay small in memory
-    except ET.ParseError as exc:
-        raise InputError(f"{net}: malformed network XML: {one_line(exc)}") from None
-    except (OSError, EOFError) as exc:  # unreadable, bad gzip
-        raise InputError(f"{net}: cannot read network: {one_line(exc)}") from None
+    with reading(net, "network"), open_xml(net) as fh:
+        root = None
+        for event, el in ET.iterparse(fh, events=("start", "end")):
+            if root is None:
+                root = el
+                if el.tag != "net":
+                    raise InputError(f"{net}: not a SUMO network (root element <{el.tag}>)")
+            elif event == "end":
+                lanes += el.tag == "lane"
+                if el.tag in ("edge", "junction", "tlLogic", "connection"):
+                    root.clear()   # streaming: big OSM nets stay small in memory
     if lanes == 0:
         raise InputError(f"{net}: network has no lanes (empty or not a SUMO network)")
 

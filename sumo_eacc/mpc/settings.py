@@ -137,16 +137,13 @@ class MPCSettings:
             raise InputError(f"solver time limit must be in [0.1, 600000] ms, got {self.solver_time_limit_ms}")
         if self.set_speed_mps is not None and not 0.5 <= self.set_speed_mps <= 40:
             raise InputError(f"set_speed_mps must be in [0.5, 40], got {self.set_speed_mps}")
-        if self.spat not in ("full", "current"):
-            raise InputError(f"spat must be 'full' or 'current', got {self.spat!r}")
-        if self.green_wave_choice not in ("fastest", "slowest"):
-            raise InputError(f"green_wave_choice must be 'fastest' or 'slowest', got {self.green_wave_choice!r}")
         if self.restart_fuel_g is not None and not 0.0 <= self.restart_fuel_g <= 100.0:
             raise InputError(f"restart_fuel_g must be in [0, 100] g, got {self.restart_fuel_g}")
-        if self.start_stop not in ("off", "on"):
-            raise InputError(f"start_stop must be 'off' or 'on', got {self.start_stop!r}")
-        if self.aero not in ("fitted", "paper"):
-            raise InputError(f"aero must be 'fitted' or 'paper', got {self.aero!r}")
+        for name, choices in (("spat", ("full", "current")), ("green_wave_choice", ("fastest", "slowest")),
+                              ("start_stop", ("off", "on")), ("aero", ("fitted", "paper"))):
+            value = getattr(self, name)
+            if value not in choices:
+                raise InputError(f"{name} must be {' or '.join(repr(c) for c in choices)}, got {value!r}")
 
     def replace(self, **changes) -> "MPCSettings":
         """A copy with some fields changed (validated again); ``weights`` may be a dict."""

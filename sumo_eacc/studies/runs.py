@@ -45,21 +45,13 @@ class RunSpec:
     def argv(self, out_dir: Path) -> list[str]:
         a = [sys.executable, "-m", "sumo_eacc", "run", self.scenario, "--controller", self.controller,
              "--out", str(out_dir), "--seed", str(self.seed)]
-        if self.controller not in PEERS:
-            if self.horizon is not None:
-                a += ["--horizon", str(self.horizon)]
-            if self.prediction is not None:
-                a += ["--prediction", self.prediction]
-            if self.solver is not None:
-                a += ["--solver", self.solver]
-            if self.solver_time_limit_ms is not None:
-                a += ["--solver-time-limit-ms", f"{self.solver_time_limit_ms:g}"]
-            if self.spat is not None:
-                a += ["--spat", self.spat]
-        if self.start_stop is not None:
-            a += ["--start-stop", self.start_stop]
-        if self.until_s is not None:
-            a += ["--until", f"{self.until_s:g}"]
+        opts = [("--start-stop", self.start_stop), ("--until", self.until_s)]
+        if self.controller not in PEERS:   # the MPC's options
+            opts[:0] = [("--horizon", self.horizon), ("--prediction", self.prediction), ("--solver", self.solver),
+                        ("--solver-time-limit-ms", self.solver_time_limit_ms), ("--spat", self.spat)]
+        for flag, value in opts:
+            if value is not None:
+                a += [flag, value if isinstance(value, str) else f"{value:g}"]
         return a
 
     def key(self) -> dict:

@@ -30,10 +30,9 @@ from pathlib import Path
 
 from ..errors import InputError
 from ..provenance import atomic_write
-from ..sumo_inputs import CFG_OPTIONS, open_xml, parse_xml
+from ..sumo_inputs import CFG_OPTIONS, VEHICLE_TAGS, include_path, open_xml, parse_xml
 
 VARIANT_KEYS = ("dwell_s", "offset_shift_s", "demand_scale")
-_VEHICLE_TAGS = ("vehicle", "trip", "flow")
 _FILE_OPTIONS = ("net-file", "route-files", "additional-files")
 
 
@@ -46,10 +45,9 @@ def _inline_includes(root: ET.Element, path: Path, chain: tuple = ()) -> ET.Elem
     included root is transparent, as SUMO reads it), recursively."""
     for parent in list(root.iter()):
         for i, el in reversed(list(enumerate(list(parent)))):
-            if el.tag != "include" or not el.get("href"):
+            inc = include_path(el, path)
+            if inc is None:
                 continue
-            inc = Path(el.get("href")).expanduser()
-            inc = inc if inc.is_absolute() else (path.parent / inc).resolve()
             if inc in chain or inc == path:
                 raise InputError(f"{path}: <include> loop through {inc.name}")
             sub = _inline_includes(parse_xml(inc, "included file"), inc, chain + (path,))
@@ -70,7 +68,7 @@ def _write_xml(tree: ET.ElementTree, path: Path) -> None:
 
 def _vehicle_elements(root: ET.Element):
     """Vehicles, trips and flows SUMO inserts: children of the file's root."""
-    return [el for el in root if el.tag in _VEHICLE_TAGS]
+    return [el for el in root if el.tag in VEHICLE_TAGS]
 
 
 def _is_bus(scenario, veh: ET.Element) -> bool:

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ...sumo_inputs import CFG_OPTIONS, cfg_files, open_xml
+from ...sumo_inputs import cfg_files, cfg_options, open_xml
 from .common import with_route_pos
 
 
@@ -200,22 +200,12 @@ def bus_stop_marks(bus: pd.DataFrame, additional_files=()) -> list[StopMark]:
 
 
 def sumocfg_files(sumocfg) -> tuple[Path | None, list[Path]]:
-    """(net file, additional files) named by a SUMO configuration (relative to its folder; SUMO's
-    option synonyms), or (None, []) when it cannot be read."""
+    """(net file, additional files) named by a SUMO configuration, read as the scenario reader
+    reads them (``sumo_inputs.cfg_options``, ``cfg_files``), or (None, []) when it cannot be read."""
     try:
         root = _xml_root(Path(sumocfg))
     except (OSError, EOFError, ET.ParseError, TypeError):
         return None, []
-    cfg = Path(sumocfg)
-    net, adds = None, []
-    for el in root.iter():
-        name = CFG_OPTIONS.get(el.tag)
-        value = el.get("value", el.get("v"))
-        if el is root or not value or name not in ("net-file", "additional-files"):
-            continue
-        paths = cfg_files(cfg, value)
-        if name == "net-file" and paths:
-            net = paths[0]
-        elif name == "additional-files":
-            adds += paths
-    return net, adds
+    cfg, opts = Path(sumocfg), cfg_options(root)
+    nets = cfg_files(cfg, opts.get("net-file", ""))
+    return (nets[0] if nets else None), cfg_files(cfg, opts.get("additional-files", ""))

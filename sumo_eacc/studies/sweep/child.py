@@ -13,8 +13,7 @@ import sys
 import time
 from pathlib import Path
 
-from ...errors import InputError
-from .schema import _one_line
+from ...errors import InputError, one_line
 from .state import ERROR_PREFIX, PARENT_ENV, place, write_run_json
 
 
@@ -88,7 +87,7 @@ def child_main(argv: list[str]) -> int:
     try:
         return _child(Path(argv[0]), Path(argv[1]))
     except InputError as exc:
-        print(ERROR_PREFIX + _one_line(exc), file=sys.stderr)
+        print(ERROR_PREFIX + one_line(exc), file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print(ERROR_PREFIX + "interrupted", file=sys.stderr)
@@ -97,5 +96,5 @@ def child_main(argv: list[str]) -> int:
         import traceback
 
         traceback.print_exc()
-        print(ERROR_PREFIX + _one_line(f"{type(exc).__name__}: {exc}"), file=sys.stderr)
+        print(ERROR_PREFIX + one_line(f"{type(exc).__name__}: {exc}"), file=sys.stderr)
         return 1

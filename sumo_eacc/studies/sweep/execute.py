@@ -18,10 +18,10 @@ import uuid
 from dataclasses import dataclass
 from pathlib import Path
 
-from ...errors import InputError
+from ...errors import InputError, one_line
 from .results import collect_results, write_results
 from .state import ERROR_PREFIX, PARENT_ENV, place, read_json, run_state, write_run_json
-from .schema import Study, _one_line
+from .schema import Study
 
 
 # ----------------------------------------------------------------------------- one run (parent)
@@ -104,10 +104,10 @@ def execute_run(payload: dict) -> dict:
     for p in tmp.iterdir():   # keep run.json + log.txt, drop partial results
         if p.name not in ("run.json", "log.txt"):
             shutil.rmtree(p) if p.is_dir() else p.unlink()
-    write_run_json(tmp / "failed.json", {"run_id": rid, "status": "failed", "error": _one_line(error),
+    write_run_json(tmp / "failed.json", {"run_id": rid, "status": "failed", "error": one_line(error),
                                       "returncode": rc, "wall_s": wall, "finished_unix": time.time()})
     placed = place(tmp, final)
-    return {"run_id": rid, "status": "failed" if placed else "ok", "error": _one_line(error), "wall_s": wall}
+    return {"run_id": rid, "status": "failed" if placed else "ok", "error": one_line(error), "wall_s": wall}
 
 
 def _kill_children() -> None:
@@ -175,7 +175,7 @@ def _dask_client(address: str):
     try:
         return Client(address, timeout="30s"), None
     except (OSError, TimeoutError) as exc:
-        raise InputError(f"--dask {address}: cannot connect to the scheduler: {_one_line(exc)}") from None
+        raise InputError(f"--dask {address}: cannot connect to the scheduler: {one_line(exc)}") from None
 
 
 def _versions() -> dict:
@@ -358,7 +358,7 @@ def _record_failure(out_dir: Path, rid: str, error: str) -> dict:
     runs = Path(out_dir) / "runs"
     tmp = runs / f".tmp-{rid}-{uuid.uuid4().hex[:8]}"
     tmp.mkdir(parents=True)
-    write_run_json(tmp / "failed.json", {"run_id": rid, "status": "failed", "error": _one_line(error),
+    write_run_json(tmp / "failed.json", {"run_id": rid, "status": "failed", "error": one_line(error),
                                       "returncode": None, "finished_unix": time.time()})
     placed = place(tmp, runs / rid)
-    return {"run_id": rid, "status": "failed" if placed else "ok", "error": _one_line(error)}
+    return {"run_id": rid, "status": "failed" if placed else "ok", "error": one_line(error)}

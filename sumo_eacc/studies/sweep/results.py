@@ -6,11 +6,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ...errors import InputError
+from ...errors import InputError, one_line
 from ...provenance import atomic_write
 from ..savings import decompose, fuel_savings_pct, incomplete_reason
 from .state import read_json, run_state
-from .schema import RUN_KEYS, Study, StudyRun, _one_line, reference_config, run_id
+from .schema import RUN_KEYS, Study, StudyRun, reference_config, run_id
 
 #: where a run's saving comes from (``studies.savings.decompose``), percentage points of the reference's fuel
 DECOMPOSITION_COLUMNS = {"savings_standstill_pp": "standstill_engine_off_g", "savings_glide_pp": "glide_g",
@@ -122,5 +122,5 @@ def read_results(out_dir: Path):
             try:
                 return reader(p)
             except Exception as exc:  # noqa: BLE001 - any parse problem is bad input
-                raise InputError(f"{p}: cannot read the results table: {_one_line(exc)[:200]}") from None
+                raise InputError(f"{p}: cannot read the results table: {one_line(exc)[:200]}") from None
     raise InputError(f"{out_dir}: no results.parquet or results.csv (run 'sumo-eacc sweep' first)")

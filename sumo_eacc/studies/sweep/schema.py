@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from itertools import product
 from pathlib import Path
 
-from ...errors import InputError
+from ...errors import InputError, one_line
 from .. import registry
 from ..registry import CONTROLLERS, PEERS, PREDICTIONS  # noqa: F401 - the one registry
 
@@ -204,10 +204,6 @@ def resolve_scenario(text: str, study_dir: Path) -> str:
     return text
 
 
-def _one_line(text) -> str:
-    return " ".join(str(text).split())
-
-
 def load_study(path) -> Study:
     path = Path(path)
     if path.is_dir():
@@ -220,7 +216,7 @@ def load_study(path) -> Study:
     except UnicodeDecodeError:
         raise InputError(f"{path}: not a UTF-8 text file") from None
     except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"{path}: malformed TOML: {_one_line(exc)}") from None
+        raise InputError(f"{path}: malformed TOML: {one_line(exc)}") from None
     for section in doc:
         if section not in ("study", "grid"):
             raise InputError(f"{path}: unknown section [{section}] (allowed: study, grid)")
