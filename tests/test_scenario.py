@@ -282,3 +282,18 @@ def test_shipped_sumo_configs_load_or_say_no_bus():
             assert "\n" not in msg
             assert "no bus to control" in msg or "route file not found" in msg, (cfg, msg)
     assert len(loaded) >= 3       # the DRT scenarios have buses
+
+
+def test_plots_read_the_configuration_as_the_scenario_loader_does(corridor_copy):
+    """The plots' ``sumocfg_files`` and ``load_scenario`` share ``sumo_inputs.cfg_options``: any
+    root, synonyms, ``v=``, and a repeated option is the last one given (the old plot reader added
+    the additional files of every repetition)."""
+    from sumo_eacc.studies.plots.lights import sumocfg_files
+
+    cfg = corridor_copy / "synonyms.sumocfg"
+    cfg.write_text('<sumoConfiguration><n v="paper_corridor.net.xml"/><r value="paper_corridor.rou.xml"/>'
+                   '<additional-files value="elsewhere.add.xml"/><a value="paper_corridor.add.xml"/>'
+                   '</sumoConfiguration>')
+    sc = load_scenario(cfg)
+    assert sc.additional_files == ((corridor_copy / "paper_corridor.add.xml").resolve(),)
+    assert sumocfg_files(cfg) == (sc.net_file, list(sc.additional_files))
