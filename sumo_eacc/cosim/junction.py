@@ -32,6 +32,12 @@ What is read (libsumo, per bus and step)
   they queue up, is shorter than the bus plus its minGap; the vehicles already on the bus's via
   lane ahead of it take their share of that space too.
 
+* the other links of the bus's approach lane (``JunctionGuard.sibling_stop``): a vehicle on one
+  of them whose back is still where its path overlaps the bus's path (``sibling_overlap``, from
+  the lane shapes) -- a left turn waiting inside the junction on the bus's own approach lane --
+  blocks like a leader: the bus halts ``FOE_GAP_M`` behind its back. ``getJunctionFoes`` puts that
+  conflict where the two paths part, not where the car's body already is.
+
 What it answers (``JunctionGuard.stop``)
 ----------------------------------------
 A ``JunctionStop``: the distance from the bus front to the point it must not pass, the reason
@@ -71,6 +77,10 @@ HALT_MPS = 0.1
 #: junction foes are looked for this far ahead at least (and as far as stopping needs, + margin)
 FOE_LOOKAHEAD_M = 50.0
 FOE_LOOKAHEAD_MAX_M = 120.0
+#: vehicles on a sibling link of the bus's lane overlap its path while nearer than half the two
+#: widths (a car: 1.8 m) plus this margin
+FOE_WIDTH_M = 1.8
+SIBLING_MARGIN_M = 0.2
 #: a committed foe is assumed to brake at most at its vType decel; unknown: a car's 4.5 m/s²
 DEFAULT_FOE_DECEL_MPS2 = 4.5
 
@@ -169,6 +179,31 @@ def foe_stop(foes, dt_s: float, speed_mps: float, entry: JunctionAhead | None,
     return best
 
 
+def _seg_dist(p: np.ndarray, poly: np.ndarray) -> float:
+    """Distance from point p to the polyline ``poly`` (n x 2)."""
+    a, b = poly[:-1], poly[1:]
+    ab = b - a
+    t = np.clip(np.einsum("ij,ij->i", p - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-12), 0.0, 1.0)
+    return float(np.min(np.hypot(*(a + t[:, None] * ab - p).T)))
+
+
+def sibling_overlap(own: np.ndarray, sibling: np.ndarray, half_widths_m: float, step_m: float = 0.25) -> float:
+    """Arc length along the ``sibling`` path (points n x 2) up to its first point farther than
+    ``half_widths_m`` from the ``own`` path; the whole sibling length if it never gets that far."""
+    if len(own) < 2 or len(sibling) < 2:
+        return 0.0
+    s = 0.0
+    for a, b in zip(sibling[:-1], sibling[1:]):
+        seg = float(np.hypot(*(b - a)))
+        n = max(1, int(math.ceil(seg / step_m)))
+        for k in range(n):
+            p = a + (b - a) * (k / n)
+            if _seg_dist(p, own) > half_widths_m:
+                return s + seg * k / n
+        s += seg
+    return s
+
+
 def exit_blocked(free_m: float, blocker_speed_mps: float, need_m: float) -> bool:
     """The bus (needing ``need_m`` behind the last vehicle) would not fit after the junction."""
     return free_m < need_m and blocker_speed_mps < BLOCKER_MPS
@@ -206,6 +241,8 @@ class JunctionGuard:
         self._latched: str | None = None   # junction whose blocked exit the bus stops for
         self._outside: str | None = None   # junction before which the bus waits for a foe
         self.ahead: JunctionAhead | None = None   # the next junction, as of the last ``stop``
+        self.width = float(sim.vehicle.getWidth(veh_id))
+        self._overlap: dict[tuple[str, str], float] = {}
 
     def _length(self, lane: str) -> float:
         got = self._lane_len.get(lane)
@@ -282,10 +319,70 @@ class JunctionGuard:
             seen += float(nxt[0][7]) if nxt[0][4] else 0.0
         return INF, INF, "", need
 
+    def _path(self, via: str) -> tuple[np.ndarray, list[tuple[str, float]]]:
+        """Shape points of an internal lane and the internal lanes after it (an internal junction's
+        second part), and (lane, start offset) of each along that path."""
+        L = self.sim.lane
+        pts, parts, off = [], [], 0.0
+        lane = via
+        for _ in range(3):
+            parts.append((lane, off))
+            pts.extend(L.getShape(lane))
+            off += self._length(lane)
+            nxt = [c[4] for c in L.getLinks(lane) if c[4] and is_internal(c[4])]
+            if len(nxt) != 1:
+                break
+            lane = nxt[0]
+        return np.asarray(pts, float), parts
+
+    def sibling_overlap_m(self, own_via: str, sibling_via: str) -> float:
+        """How far along ``sibling_via`` (another link of the bus's own approach lane) a vehicle's
+        body still overlaps the bus's path through the junction: the first point of the sibling's
+        path farther than ``half_widths`` from the bus's path (cached per pair)."""
+        key = (own_via, sibling_via)
+        got = self._overlap.get(key)
+        if got is None:
+            own, _ = self._path(own_via)
+            sib, _ = self._path(sibling_via)
+            got = sibling_overlap(own, sib, 0.5 * (self.width + FOE_WIDTH_M) + SIBLING_MARGIN_M)
+            self._overlap[key] = got
+        return got
+
+    def sibling_stop(self, lane: str, ahead: JunctionAhead | None) -> JunctionStop | None:
+        """A vehicle on another link of the bus's approach lane (e.g. a left turn waiting inside the
+        junction) whose back still overlaps the bus's path: the bus halts behind its back.
+        ``vehicle.getJunctionFoes`` places such a conflict where the paths cross at their end, not
+        where the foe's body already is (Berlin: a bus went straight into a car waiting 5.6 m into
+        its left turn, getLeader None, foeDist +0.1 m)."""
+        if ahead is None:
+            return None
+        V, L = self.sim.vehicle, self.sim.lane
+        best: JunctionStop | None = None
+        for link in L.getLinks(lane):
+            via = link[4]
+            if not via or via == ahead.via_lane:
+                continue
+            overlap = self.sibling_overlap_m(ahead.via_lane, via)
+            if overlap <= 0.0:
+                continue
+            for part, off in self._path(via)[1]:
+                if off >= overlap:
+                    break
+                for vid in L.getLastStepVehicleIDs(part):
+                    back = off + float(V.getLanePosition(vid)) - self._foe_type(vid)[0]
+                    if back < overlap:
+                        d = max(0.0, ahead.entry_m + max(back, 0.0) - FOE_GAP_M)
+                        if best is None or d < best.distance_m:
+                            best = JunctionStop(d, "foe", vid, ahead.junction_id)
+        return best
+
     def stop(self, lane: str, lane_pos: float, speed_mps: float) -> JunctionStop | None:
         """Where the bus front must halt now (None: nothing to respect)."""
         ahead = self.ahead = self.next_junction(lane, lane_pos)
         best = foe_stop(self.foes(speed_mps), self.dt, speed_mps, ahead, self._outside)
+        sib = self.sibling_stop(lane, ahead)
+        if sib is not None and (best is None or sib.distance_m < best.distance_m):
+            best = sib
         self._outside = (best.junction_id if best is not None and ahead is not None
                          and best.junction_id == ahead.junction_id and best.distance_m == ahead.entry_m
                          else None)

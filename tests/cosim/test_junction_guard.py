@@ -191,3 +191,16 @@ def test_link_leaders_are_vehicles_crossing_or_merging_in_the_junction_ahead():
     assert not J.is_link_leader("AE_0", "WA_0", ahead)      # after the junction: a leader
     assert not J.is_link_leader(":B_1_0", "WA_0", ahead)    # another junction
     assert not J.is_link_leader(":A_1_0", ":A_3_0", None)   # the bus is inside already
+
+
+def test_sibling_overlap_of_diverging_paths():
+    own = np.array([[0.0, 0.0], [20.0, 0.0]])
+    # parts at 6.6 degrees (Berlin 26748910): 2.2 m apart after about 19 m
+    ang = math.radians(6.6)
+    sib = np.array([[0.0, 0.0], [30.0 * math.cos(ang), 30.0 * math.sin(ang)]])
+    assert J.sibling_overlap(own, sib, 2.2) == pytest.approx(2.2 / math.sin(ang), abs=0.3)
+    # a right angle: apart after ~2.2 m
+    sib = np.array([[0.0, 0.0], [0.0, 10.0]])
+    assert J.sibling_overlap(own, sib, 2.2) == pytest.approx(2.2, abs=0.3)
+    # never apart: the whole sibling
+    assert J.sibling_overlap(own, np.array([[0.0, 0.5], [10.0, 0.5]]), 2.2) == pytest.approx(10.0)
