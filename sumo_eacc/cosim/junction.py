@@ -30,7 +30,9 @@ What is read (libsumo, per bus and step)
   behind the most upstream slow vehicle (< ``BLOCKER_MPS``) on the exit lane (and the lanes after
   it, while the bus would not fit on one), less what the moving vehicles behind it will take when
   they queue up, is shorter than the bus plus its minGap; the vehicles already on the bus's via
-  lane ahead of it take their share of that space too.
+  lane ahead of it take their share of that space too. A stop line of the bus's next light that
+  is not green (``vehicle.getNextTLS``) closer behind the exit than that counts as a standing
+  vehicle there (Berlin 1769589022: a bus waited at a red 6 m behind the junction, front inside).
 
 * the other links of the bus's approach lane (``JunctionGuard.sibling_stop``): a vehicle on one
   of them whose back is still where its path overlaps the bus's path (``sibling_overlap``, from
@@ -376,8 +378,12 @@ class JunctionGuard:
                             best = JunctionStop(d, "foe", vid, ahead.junction_id)
         return best
 
-    def stop(self, lane: str, lane_pos: float, speed_mps: float) -> JunctionStop | None:
-        """Where the bus front must halt now (None: nothing to respect)."""
+    def stop(self, lane: str, lane_pos: float, speed_mps: float, tls_distance_m: float = math.nan,
+             tls_state: str = "", tls_id: str = "") -> JunctionStop | None:
+        """Where the bus front must halt now (None: nothing to respect). ``tls_*``: the bus's next
+        light (``vehicle.getNextTLS``): a non-green line closer behind the junction's exit than
+        the bus needs blocks that exit like a standing vehicle (the bus would wait for it with its
+        back in the junction)."""
         ahead = self.ahead = self.next_junction(lane, lane_pos)
         best = foe_stop(self.foes(speed_mps), self.dt, speed_mps, ahead, self._outside)
         sib = self.sibling_stop(lane, ahead)
@@ -390,6 +396,10 @@ class JunctionGuard:
             self._latched = None
             return best
         free, v_block, blocker, need = self.exit_space(ahead)
+        if math.isfinite(tls_distance_m) and tls_state[:1] not in ("G", "g", "o", "O", ""):
+            room = tls_distance_m - (ahead.entry_m + ahead.length_m)
+            if -1e-6 < room < free:
+                free, v_block, blocker = room, 0.0, f"tls:{tls_id}"
         if exit_blocked(free, v_block, need):
             if self._latched == ahead.junction_id or could_stop(ahead.entry_m, speed_mps, COMFORT_DECEL_MPS2):
                 self._latched = ahead.junction_id

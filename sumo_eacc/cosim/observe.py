@@ -306,7 +306,7 @@ class Observer:
                 d_end = V.getDrivingDistance(v, s.lane.rsplit("_", 1)[0], float(s.endPos))
                 st.stop_dist_to_end_m = float(d_end) if d_end > INVALID else float("nan")
         if self.junction is not None:
-            js = self.junction.stop(lane, lane_pos, speed)
+            js = self.junction.stop(lane, lane_pos, speed, st.next_tls_distance_m, st.next_tls_state, st.next_tls)
             if js is not None:
                 st.junction_stop_m, st.junction_reason = js.distance_m, js.reason
                 st.junction_vehicle, st.junction_id = js.vehicle_id, js.junction_id

@@ -153,6 +153,13 @@ CODE = textwrap.dedent("""
             cap = 6.0 if js is None else max(0.0, min(6.0, (2 * 3.0 * max(js.distance_m - 0.1, 0)) ** 0.5))
             V.setSpeed("bus", cap)
         out["collisions"] += len(s.simulation.getCollisions())
+    g = JunctionGuard(s, "bus", V.getLength("bus"), V.getMinGap("bus"), 0.2)
+    a = g.next_junction(V.getLaneID("bus"), V.getLanePosition("bus"))
+    for key, state in (("tls_red", "r"), ("tls_green", "G")):
+        V.remove("blk") if "blk" in V.getIDList() else None
+        js = g.stop(V.getLaneID("bus"), V.getLanePosition("bus"), 0.0,
+                    a.entry_m + a.length_m + 3.0, state, "L") if a is not None else None
+        out[key] = [js.vehicle_id, round(js.distance_m - a.entry_m, 6)] if js is not None else None
     s.close()
     print(json.dumps(out))
 """)
@@ -182,6 +189,8 @@ def test_guard_against_libsumo(tmp_path):
     ex = out["exit"]
     assert ex and all(e[4] == "blk" and e[1] == "WA_0" for e in ex)
     assert min(e[3] for e in ex) < 0.5
+    # a red line 3 m behind the exit blocks it like a standing vehicle; a green one does not
+    assert out["tls_red"] == ["tls:L", 0.0] and out["tls_green"] is None
 
 
 def test_link_leaders_are_vehicles_crossing_or_merging_in_the_junction_ahead():
