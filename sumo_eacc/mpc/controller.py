@@ -343,7 +343,10 @@ class MPCController:
         # the leader it follows
         v_goal = min(v_ref, v_cap, float(vp[-1])) if following else min(v_ref, v_cap)
         w_term, v_term, w_restart = self._cost_to_go(v0, v_goal, s0)
-        w_kinetic = self._kinetic_to_go(v0, v_term) if w_term > 0.0 else 0.0
+        # the kinetic energy to buy is the free-driving bus's affair: behind a leader the leader
+        # sets the pace (FTMPC holds a braking leader's speed, and pricing the catch-up closed
+        # the gap to a leader stopping at a red until the safe gap was infeasible)
+        w_kinetic = self._kinetic_to_go(v0, v_term) if w_term > 0.0 and not following else 0.0
         inst = Instance(
             v0_mps=v0, d0_m=d0, s0_m=s0, f_prev_kN=self.f_applied_kN, n_prev=self.n_applied,
             vp_mps=vp, v_min_mps=np.zeros(N), v_max_mps=np.maximum(limits, 0.1),
