@@ -27,10 +27,13 @@ Conventions
   (``Sensed.leader_is_link``: its gap is to the conflict point, 2.6 m for a bus waiting at the
   line), it is not the Observation's leader: the bus halts before reaching it anyway, and a gap
   below the safe gap it did not cause made the MPC infeasible (level-3 fallbacks while waiting).
+  A light whose line lies less than the bus's length + minGap behind the exit of the junction
+  it approaches is given with its line at that junction's entry (``_lines_before_junctions``).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 
@@ -345,6 +348,7 @@ class Observer:
             to_start = to_end - (length - self.length if length >= self.length else min(length, SHORT_STOP_WINDOW_M))
             bus_stop = BusStopAhead(st.stop_id, float(to_start), float(to_end), st.stop_duration_s)
         lights = self.spat.lights_ahead(self.veh, now_s, self.cfg.lights_range_m)
+        lights = self._lines_before_junctions(tuple(lights))
         if math.isfinite(st.junction_stop_m):
             # first among equals: at a light's own line the junction's stop is the one to keep
             js = JunctionStop(st.junction_stop_m, st.junction_reason, st.junction_vehicle, st.junction_id)
@@ -356,6 +360,22 @@ class Observer:
             dwell_remaining_s=st.dwell_remaining_s, vehicle_id=self.veh, distance_m=st.distance_m,
         )
         return obs, st
+
+    def _lines_before_junctions(self, lights: tuple) -> tuple:
+        """A light whose stop line lies closer behind the exit of the junction the bus approaches
+        than the bus needs (its length + minGap) is planned with its line at that junction's
+        entry: stopping at the real line would leave the bus inside the junction (Berlin
+        1769589022 -> GS_1769589042: a 6.25 m junction, then 0.2 m of lane to the line; the HMPC
+        stopped for the red there with its front 6.15 m into the junction). Only while the bus
+        is still before the junction: once in it, the real line is the one to stop at."""
+        ahead = self.junction.ahead if self.junction is not None else None
+        if ahead is None or not lights:
+            return lights
+        exit_m = ahead.entry_m + ahead.length_m
+        need = self.length + self.min_gap
+        return tuple(dataclasses.replace(light, distance_m=max(0.0, ahead.entry_m))
+                     if light.kind == "tls" and 0.0 <= light.distance_m - exit_m < need else light
+                     for light in lights)
 
     def _profile_ahead(self, prof: RouteProfile, st: Sensed):
         s0 = st.route_pos_m

@@ -87,3 +87,26 @@ def test_observe_matches_libsumo():
     # its cost per call is reported, never asserted (a loaded machine is no fault of the code; the
     # whole loop's speed is the benchmark tools/corridor_realtime.py)
     print(f"observe: {out['us_per_observe']:.0f} us")
+
+
+def test_a_line_just_behind_a_junction_is_planned_at_the_junction_entry():
+    """Berlin 1769589022 -> GS_1769589042: 6.25 m of junction, 0.2 m of lane, then the stop line;
+    stopping at that line leaves a 12 m bus inside the junction."""
+    from types import SimpleNamespace
+
+    from sumo_eacc.cosim.junction import JunctionAhead
+    from sumo_eacc.cosim.observe import Observer
+    from sumo_eacc.spat import LightAhead, SignalWindow
+
+    ob = object.__new__(Observer)
+    ob.length, ob.min_gap = 12.0, 2.5
+    ob.junction = SimpleNamespace(ahead=JunctionAhead("J", 8.0, ":J_2_0", "x_0", 6.25))
+    red = (SignalWindow(0.0, 30.0, "R"),)
+    near = LightAhead("GS", 8.0 + 6.25 + 0.2, red)
+    far = LightAhead("T2", 8.0 + 6.25 + 20.0, red)
+    stop = LightAhead("S", 8.0 + 6.25 + 0.2, red, kind="bus_stop")
+    out = ob._lines_before_junctions((near, far, stop))
+    assert out[0].distance_m == 8.0 and out[0].tls_id == "GS" and out[0].windows == red
+    assert out[1] is far and out[2] is stop
+    ob.junction = SimpleNamespace(ahead=None)          # inside the junction: the real line
+    assert ob._lines_before_junctions((near,))[0] is near
