@@ -228,6 +228,26 @@ class MPCProblem:
         on = n if n is not None else np.ones(N)
         cons += [F <= cp.multiply(p["ft_max"], on)]
 
+        cost_terms.append(self._power_cost(shape, v, F, n, cons))
+
+        cost_terms += [
+            weights.brake_kN2 * cp.sum_squares(B),
+            weights.traction_rate_kN2 * cp.sum_squares(e2),
+            p["w_gap"] * cp.sum_squares(e3),
+            p["w_stop"] * cp.sum_squares(e4),
+            cp.sum_squares(p["w_ref_sqrt"] * v[1:] - p["v_ref_scaled"]),
+            p["w_term"] * cp.square(v[N]) - 2 * p["w_term_v"] * v[N] + p["w_term_c"],
+            p["w_kin"] * short + SHORT_CURVATURE_KJ * cp.square(short),
+        ]
+        self.e = (e2, e3, e4)
+        self.constraints = cons
+        self.problem = cp.Problem(cp.Minimize(cp.sum(cp.hstack(cost_terms))), cons)
+
+    def _power_cost(self, shape, v, F, n, cons):
+        """The fuel-power stage cost dt·Σ P (paper eq. 7a): the QCQP epigraph of the paper or the
+        "qp" form with P_max by tangent cuts; appends its constraints to ``cons``."""
+        p, N, dt = self.p, self.shape.horizon, self.const.dt_s
+        P = cp.Parameter
         vk = v[:-1]
         if shape.power_form == "qcqp":
             Pw = cp.Variable(N, nonneg=True, name="P")  # P_ICE ≥ 0: otherwise switching off is rewarded
@@ -238,7 +258,7 @@ class MPCProblem:
                 cons += [f_app - cp.multiply(p["p_max"], 1 - n) <= Pw, Pw <= cp.multiply(p["p_max"], n)]
             else:
                 cons += [f_app <= Pw, Pw <= p["p_max"]]
-            cost_terms.append(dt * cp.sum(Pw))
+            return_value = dt * cp.sum(Pw)
             self.power = Pw
             self.w = None
         else:
@@ -261,26 +281,14 @@ class MPCProblem:
             power = (on_term + cp.multiply(p["x10"], w) + cp.multiply(p["x01"], F)
                      + cp.square(cp.multiply(p["alpha"], w) + cp.multiply(p["beta"], F))
                      + cp.square(cp.multiply(p["gamma"], F)))
-            cost_terms.append(dt * cp.sum(power))
+            return_value = dt * cp.sum(power)
             on_col = n if n is not None else np.ones(N)
             for j in range(K):
                 cons.append(cp.multiply(p["cut_c0"][:, j], on_col) + cp.multiply(p["cut_cv"][:, j], w)
                             + cp.multiply(p["cut_cf"][:, j], F) <= 0)
             self.power = power
             self.w = w
-
-        cost_terms += [
-            weights.brake_kN2 * cp.sum_squares(B),
-            weights.traction_rate_kN2 * cp.sum_squares(e2),
-            p["w_gap"] * cp.sum_squares(e3),
-            p["w_stop"] * cp.sum_squares(e4),
-            cp.sum_squares(p["w_ref_sqrt"] * v[1:] - p["v_ref_scaled"]),
-            p["w_term"] * cp.square(v[N]) - 2 * p["w_term_v"] * v[N] + p["w_term_c"],
-            p["w_kin"] * short + SHORT_CURVATURE_KJ * cp.square(short),
-        ]
-        self.e = (e2, e3, e4)
-        self.constraints = cons
-        self.problem = cp.Problem(cp.Minimize(cp.sum(cp.hstack(cost_terms))), cons)
+        return return_value
 
     def compiled(self):
         """The problem compiled once for ``DAQP_BNB`` (``mpc.compiled.CompiledProblem``), or None."""
