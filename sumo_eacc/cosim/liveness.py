@@ -34,6 +34,9 @@ A row *stands* when ``speed_mps < HALT_MPS`` (0.1 m/s). Standing is *required* w
   MPCSettings defaults 10 m / 2 s for SUMO's peers, whose own standstill gap, minGap, is smaller);
 * ``sumo``   — SUMO changed the speed the driver set (``ev_sumo_override``): its junction model or
   a forced halt held the bus.
+* ``junction`` — the bus halted at a junction stop (``junction_stop_m`` within ``STOP_TOL_M +
+  STOP_MARGIN_M``; ``cosim.junction``): a foe holds the conflict area ahead or the exit of the
+  junction is blocked.
 
 Every other standing row is a *stall candidate*; it counts as stalled once the candidate spell
 has lasted longer than ``REACTION_S`` (2 s, the usual start-up lost time at a signal: a light
@@ -111,7 +114,11 @@ def standing_reasons(df: pd.DataFrame, d_max_m: float = DEFAULT_D_MAX_M,
     # it; moving up a few metres to a standing vehicle gains nothing)
     leader |= (lid != "") & np.isfinite(gap) & (v_l < HALT_MPS) & (gap < d_max_m + QUEUE_SLACK_M)
     sumo = np.nan_to_num(np.asarray(_col(df, "ev_sumo_override", 0), dtype=float)) > 0
-    return {"dwell": dwell, "stop": stop, "light": light, "yield": yielding, "leader": leader, "sumo": sumo}
+    # cosim.junction: halted for a foe in a conflict area or before a junction whose exit is blocked
+    j_d = f("junction_stop_m")
+    junction = np.isfinite(j_d) & (j_d <= STOP_TOL_M + STOP_MARGIN_M)
+    return {"dwell": dwell, "stop": stop, "light": light, "yield": yielding, "leader": leader, "sumo": sumo,
+            "junction": junction}
 
 
 def stalled_mask(df: pd.DataFrame, dt: float, d_max_m: float = DEFAULT_D_MAX_M,

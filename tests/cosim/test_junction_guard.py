@@ -213,3 +213,18 @@ def test_sibling_overlap_of_diverging_paths():
     assert J.sibling_overlap(own, sib, 2.2) == pytest.approx(2.2, abs=0.3)
     # never apart: the whole sibling
     assert J.sibling_overlap(own, np.array([[0.0, 0.5], [10.0, 0.5]]), 2.2) == pytest.approx(10.0)
+
+
+def test_waiting_at_a_junction_stop_is_no_stall():
+    import pandas as pd
+
+    from sumo_eacc.cosim import liveness
+
+    n = 50   # 10 s standing still before a junction, nothing else to wait for
+    df = pd.DataFrame({"time_s": 0.2 * np.arange(1, n + 1), "speed_mps": np.zeros(n), "edge": ["WA"] * n,
+                       "leader_id": [""] * n, "next_tls": [""] * n, "mode": ["stop-red"] * n})
+    assert liveness.stalled_mask(df, 0.2).sum() == n - 10          # stalled after the 2 s allowance
+    df["junction_stop_m"] = 0.3                                     # halted at a junction stop
+    assert liveness.stalled_mask(df, 0.2).sum() == 0
+    df["junction_stop_m"] = 40.0                                    # a junction stop far ahead: stalled
+    assert liveness.stalled_mask(df, 0.2).sum() == n - 10
