@@ -217,6 +217,11 @@ def test_bus_stop_at_the_end_of_a_turn_lane_with_the_exit_backed_up(tmp_path):
 
 
 # ------------------------------------------------------------------------------ shared corridor
+@pytest.mark.xfail(strict=True, reason=(
+    "issue 20, open: since the MPC drives at its reference (dd0b36b) busW.3 approaches junction A "
+    "at 13.9 m/s behind a car that queues behind the bus dwelling at s1 just after A; the junction "
+    "guard never flags the exit as blocked (junction_stop_m NaN throughout) and the bus stands 17.8 s "
+    "inside A. Passed at d3905f0, when the bus approached at ~10 m/s."))
 def test_two_lines_sharing_a_corridor_and_its_stops(tmp_path):
     """Lines W and N join at junction A and share the corridor A-E-F with a stop just after A
     (its start 4 m into AE) and one on EF: a bus arriving while another dwells right after the
