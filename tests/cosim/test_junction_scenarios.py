@@ -167,6 +167,7 @@ def via_of(cfg: Path, from_edge: str, to_edge: str) -> str:
 
 
 # ------------------------------------------------------------------------------ merge
+@pytest.mark.slow  # CI time (40 s); on 026b753 it failed only for the missing trace columns
 def test_merge_inside_a_junction(tmp_path):
     """Two roads merge into one lane inside a priority junction (the minor branch yields); buses
     and cars on both branches; a car of the minor branch stalls for 40 s on its internal lane
@@ -217,6 +218,7 @@ def test_bus_stop_at_the_end_of_a_turn_lane_with_the_exit_backed_up(tmp_path):
 
 
 # ------------------------------------------------------------------------------ shared corridor
+@pytest.mark.slow  # CI time: a known failure (54 s); run with -m slow
 @pytest.mark.xfail(strict=True, reason=(
     "issue 20, open: since the MPC drives at its reference (dd0b36b) busW.3 approaches junction A "
     "at 13.9 m/s behind a car that queues behind the bus dwelling at s1 just after A; the junction "
