@@ -166,6 +166,8 @@ class MPCController:
             stop_chords=stop_chords(s.comfort_decel_mps2, max(s.max_speed_mps, 1.0) * STOP_CHORD_SPEED_FACTOR))
         self.solver, form = _resolve_solver(s)
         self.switch_kJ = s.weights.switch + 0.5 * self.restart_kJ()
+        # the best efficiency wheel energy can be bought at (engine map's best point × drivetrain)
+        self.eta_buy = float(self.model.engine.max_efficiency()) * self.model.params.transmission_efficiency
         weights = dataclasses.replace(s.weights, switch=self.switch_kJ)
         self._common = (self.const, weights, s.d_min_m, s.h_s_s, s.d_max_m, s.h_c_s, s.delta_ft_max_N / 1000.0,
                         s.stop_tolerance_m)
@@ -362,9 +364,7 @@ class MPCController:
         """w_kinetic [kJ per m/s]: the fuel of the kinetic energy still to buy after the horizon,
         per m/s of speed short of v_term, m_eq v̄ / (η_max η_trans), v̄ = (v0 + v_term)/2 (see
         :meth:`_cost_to_go`)."""
-        p = self.model.params
-        eta = float(self.model.engine.max_efficiency()) * p.transmission_efficiency
-        return self.const.m_eq_t * 0.5 * (v0 + v_term) / eta
+        return self.const.m_eq_t * 0.5 * (v0 + v_term) / self.eta_buy
 
     def _cost_to_go(self, v0: float, v_goal: float, s0: float) -> tuple[float, float, float]:
         """Terminal cost-to-go of the tracking term: (w_term, v_term, w_restart).
