@@ -324,7 +324,7 @@ class MPCProblem:
         _put(p["w_term_v"], w_t * float(inst.v_term_mps))
         _put(p["w_term_c"], w_t * float(inst.v_term_mps) ** 2)
         _put(p["w_restart"], float(inst.w_restart))
-        _put(p["w_kin"], max(float(getattr(inst, "w_kinetic", 0.0)), 0.0))
+        _put(p["w_kin"], max(float(inst.w_kinetic), 0.0))
         _put(p["v_kin"], float(inst.v_term_mps))
         _put(p["c"], -dt / self.const.m_eq_t * (np.asarray(inst.resist_kN, float) + self.const.aero_offset_kN))
         for key in ("x00", "x10", "x01", "alpha", "beta", "gamma"):
