@@ -66,6 +66,10 @@ def add_arguments(parser):
                              "(fcd.parquet, emission.parquet, tripinfo.parquet; 'all' = the three)")
     parser.add_argument("--sumo-output-format", default="parquet", metavar="parquet|csv|xml",
                         help="file format of --sumo-output (default parquet)")
+    parser.add_argument("--network", default="on", metavar="on|off",
+                        help="network totals of all vehicles in summary.json (network.*: HBEFA4 fuel and CO2, "
+                             "non-bus trips, travel time, time loss) from SUMO's tripinfo with the emissions "
+                             "device on every vehicle (default on; see docs/outputs.md)")
     parser.add_argument("--quiet", action="store_true", help="no progress bar, no table")
 
 
@@ -83,7 +87,7 @@ def request(args):
         sumo_outputs=args.sumo_output, sumo_output_format=args.sumo_output_format, gui=args.gui,
         start_stop=args.start_stop, fuel_cutoff=args.fuel_cutoff, restart_fuel_g=args.restart_fuel_g,
         spat=args.spat, mass_kg=args.mass_kg, out_dir=args.out, progress=not args.quiet,
-        sumo_warnings=getattr(args, "verbose", 0) > 0, command=command)
+        sumo_warnings=getattr(args, "verbose", 0) > 0, network=args.network, command=command)
 
 
 def _fmt(v, unit="", nd=2):
@@ -161,6 +165,7 @@ def summary_table(s: dict) -> str:
     if s.get("lead"):
         rows.append(("lead fuel (bus model)", _fmt(s["lead"].get("fuel_g"), " g", 1)
                      + f" over {_fmt(s['lead'].get('distance_km'), ' km', 3)}"))
+    rows += network_rows(s.get("network"))
     from ..studies.plots import data_note
 
     if data_note(s):   # without the data folder: say what the numbers were made with
@@ -173,6 +178,17 @@ def summary_table(s: dict) -> str:
                  else "nothing needs attention: no collision, red-light violation, missed stop, negative gap "
                       "margin, override or fallback")
     return "\n".join(lines)
+
+
+def network_rows(net: dict | None) -> list[tuple[str, str]]:
+    """The network totals of all vehicles (``summary["network"]``, SUMO's tripinfo), as table rows."""
+    if not net:
+        return []
+    return [("network vehicles", f"{net.get('vehicles')} ({net.get('unfinished')} still driving at the end)"),
+            ("network fuel / CO2 (HBEFA4)", f"{_fmt(net.get('fuel_hbefa_g'), ' g', 1)} / {_fmt(net.get('co2_g'), ' g', 1)}"),
+            ("non-bus trips finished", f"{net.get('nonbus_trips')} (+{net.get('nonbus_unfinished')} unfinished)"),
+            ("non-bus travel time / time loss", f"{_fmt(net.get('nonbus_travel_time_s_mean'), ' s', 1)} / "
+                                                f"{_fmt(net.get('nonbus_time_loss_s_mean'), ' s', 1)} (mean, finished trips)")]
 
 
 def main(args) -> int:
@@ -237,6 +253,6 @@ def _say_before_start(prep) -> None:
     cmd = sumo_command.build(scenario, until_s=until, seed=r.seed, begin_s=r.begin_s, gui=r.gui,
                              user_args=r.sumo_args, peer=peer, bus_ids=scenario.sumo_bus_ids(until),
                              outputs=r.sumo_outputs, output_format=r.sumo_output_format, out_dir=out,
-                             show_warnings=r.sumo_warnings)
+                             show_warnings=r.sumo_warnings, network=r.network)
     cmd.cleanup()
     console.say(sumo_command.describe(cmd))

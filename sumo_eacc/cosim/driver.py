@@ -66,7 +66,7 @@ import pandas as pd
 
 from ..errors import InputError
 from ..scenario import Scenario, load_profile, validate_in_sim
-from . import record
+from . import network, record
 from .accounting import fuel_columns
 from .fleet import DEFAULT_D_MIN_M, DEFAULT_H_S_S, HBEFA4_BUS, BusState, drop_stop, route_extent
 from .lead import LeadReplay
@@ -106,6 +106,7 @@ class RunOptions:
     sumo_outputs: tuple[str, ...] = ()    # SUMO's own outputs of all vehicles: fcd, emission, tripinfo
     sumo_output_format: str = "parquet"   # parquet | csv | xml (SUMO picks it from the extension)
     sumo_warnings: bool = False           # show SUMO's warnings (-v); always shown with gui
+    network: bool = False                 # network totals of all vehicles from SUMO's tripinfo (cosim.network)
     record_lead: bool = True
     bus_params: Any = None                # bus.params.BusParams for the fuel accounting (None: defaults)
     fuel_accounting: Any = None           # bus.fuel.FuelAccounting (None: its defaults, start_stop off)
@@ -183,7 +184,7 @@ class CoSimulation:
             scenario, until_s=self.until, seed=opt.seed, begin_s=opt.begin_s, dt=self.dt, gui=opt.gui,
             user_args=opt.sumo_args, peer=self.probe, bus_ids=scenario.sumo_bus_ids(self.until, self.dt),
             outputs=opt.sumo_outputs, output_format=opt.sumo_output_format, out_dir=opt.out_dir,
-            show_warnings=opt.sumo_warnings)
+            show_warnings=opt.sumo_warnings, network=opt.network)
         self.notes += self.scmd.notes
         self.lead_profile = load_profile(scenario.lead_profile) if scenario.lead_profile else None
         self.sim = None
@@ -254,6 +255,10 @@ class CoSimulation:
             self.solver_warnings.stop()
         if getattr(self, "pbar", None) is not None:
             self.pbar.close()
+        try:   # vType -> (vClass, emission class) for the network totals, while SUMO still knows them
+            self.vtypes = network.read_vtypes(self.sim) if self.opt.network else {}
+        except Exception:  # noqa: BLE001 - unknown: every vehicle then counts as not a bus
+            self.vtypes = {}
         try:
             self.sim.close()
         except Exception:  # noqa: BLE001
@@ -279,11 +284,15 @@ class CoSimulation:
             notes.append(f"CVXPY warned 'Solution may be inaccurate' {self.solver_warnings.count} times "
                          "(summary key solver_inaccurate_warnings); every solution used passed the constraint check")
         summary = record.summarize(trace, config)
+        summary["network"] = None   # network totals of all vehicles: from SUMO's tripinfo (cosim.network)
         wall = time.perf_counter() - self.wall0
         files: dict = {}
         if opt.out_dir is not None:
             notes_text = "\n".join(notes) + ("\n" if notes else "")
             sumo_files = self.scmd.finish_outputs()   # SUMO's own outputs (closed with SUMO), before summary.json
+            summary["network"] = network.network_summary(self.scmd.network_file, getattr(self, "vtypes", {}),
+                                                         config["sumo_settings"])
+            self.scmd.discard_network_file()
             files = record.write_results(Path(opt.out_dir), trace, summary, opt.trace_format,
                                          extra={"notes.txt": notes_text} if notes else None)
             files.update(sumo_files)
@@ -308,6 +317,7 @@ class CoSimulation:
             "sumo_settings": {k: {"value": v, "set_by": who} for k, (v, who) in scmd.settings.items()},
             "begin_s": opt.begin_s,
             "sumo_outputs": {k: f.name for k, (_, f) in scmd.outputs.items()},
+            "network_totals": bool(opt.network and scmd.network_file is not None),
             "trace_format": opt.trace_format,
             "fuel_density_g_per_L": density,
             "engine_reference_map": ref_map,

@@ -33,7 +33,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from . import junction, liveness
+from . import junction, liveness, schedule
 from .monitors import EVENT_COLUMNS
 
 TRACE_COLUMNS = (
@@ -191,6 +191,8 @@ def _vehicle_summary(df: pd.DataFrame, dt: float, density: float, config: dict |
     out.update(liveness.stall_summary(df, dt, config))
     # seconds the bus stood (< 0.1 m/s) with its front on an internal junction lane (cosim.junction)
     out["junction_standing_s"] = _f(junction.junction_standing_s(df["edge"], df["speed_mps"], dt))
+    # arrival and departure at each stop served (cosim.schedule; schedule adherence against a peer)
+    out["stop_times"] = schedule.stop_times(df)
     return out
 
 

@@ -31,6 +31,14 @@ picks the format from the extension: ``parquet``, ``csv`` or ``xml``); SUMO writ
 ``.partial-<name>`` files that are renamed into place only when the run completes. Tripinfo
 includes the vehicles still driving at the end (``tripinfo-output.write-unfinished``).
 
+Network totals (``build(network=True)``; ``sumo-eacc run --network on``, the default of every
+command): SUMO writes tripinfo of all vehicles (unfinished included) and every vehicle carries the
+emissions device (``--device.emissions.probability 1``, set by sumo-eacc, the user's value wins);
+``cosim.network`` turns the file into ``summary["network"]``. Without ``--sumo-output tripinfo``
+the file is a hidden one in the run folder, removed once read; with it, the kept
+``tripinfo.<format>`` is read. A user's own ``--tripinfo-output`` in ``--sumo-args`` wins: then the
+run has no network totals (a note says so).
+
 Option names and types are read from SUMO itself (``sumo --save-template``), so an unknown or
 misspelt option is a one-line input error before SUMO starts.
 """
@@ -198,6 +206,10 @@ class SumoCommand:
     notes: list[str] = field(default_factory=list)
     outputs: dict[str, tuple[Path, Path]] = field(default_factory=dict)   # kind -> (partial, final)
     tmp_dir: Path | None = None
+    #: the tripinfo file the network totals are read from after the run: a kept output's final
+    #: path, or a hidden file (``network_hidden``) removed once read; None: no network totals
+    network_file: Path | None = None
+    network_hidden: bool = False
 
     def cleanup(self) -> None:
         """Remove the temporary files SUMO has read at start (peer vTypes)."""
@@ -218,12 +230,19 @@ class SumoCommand:
         for partial, _ in self.outputs.values():
             if partial.exists():
                 partial.unlink()
+        self.discard_network_file()
+
+    def discard_network_file(self) -> None:
+        """Remove the hidden tripinfo file of the network totals (read, or of a failed run)."""
+        if self.network_hidden and self.network_file is not None and self.network_file.exists():
+            self.network_file.unlink()
 
 
 def build(scenario, *, until_s: float, seed: int, begin_s: float | None = None, dt: float = STEP_LENGTH_S,
           gui: bool = False, user_args=(), peer=None, bus_ids=(), outputs=(), output_format: str = "parquet",
-          out_dir: Path | None = None, show_warnings: bool = False) -> SumoCommand:
-    """The SUMO options of one run (see module doc)."""
+          out_dir: Path | None = None, show_warnings: bool = False, network: bool = False) -> SumoCommand:
+    """The SUMO options of one run (see module doc); ``network``: what the network totals need
+    (tripinfo of all vehicles, the emissions device on every vehicle; needs ``out_dir``)."""
     user = check_user_args(user_args)
     user_names = {o.name for o in user}
     settings: dict[str, tuple[str, str]] = {}
@@ -304,7 +323,31 @@ def build(scenario, *, until_s: float, seed: int, begin_s: float | None = None, 
             settings[opt] = (final.name, "sumo-eacc")
             if kind == "tripinfo" and "tripinfo-output.write-unfinished" not in user_names:
                 argv += ["--tripinfo-output.write-unfinished", "true"]
-    return SumoCommand(argv=argv, settings=settings, notes=notes, outputs=outs, tmp_dir=tmp_dir)
+    cmd = SumoCommand(argv=argv, settings=settings, notes=notes, outputs=outs, tmp_dir=tmp_dir)
+    if network:
+        _network_options(cmd, user_names, out_dir)
+    return cmd
+
+
+def _network_options(cmd: SumoCommand, user_names: set[str], out_dir: Path | None) -> None:
+    """The options of the network totals (module doc): tripinfo of all vehicles, the emissions
+    device on every vehicle."""
+    from .network import NETWORK_SETTINGS
+
+    for name, (value, _) in NETWORK_SETTINGS.items():
+        if name not in user_names:
+            cmd.argv += [f"--{name}", value]
+            cmd.settings[name] = (value, "sumo-eacc")
+    if "tripinfo" in cmd.outputs:
+        cmd.network_file = cmd.outputs["tripinfo"][1]
+    elif "tripinfo-output" in user_names:
+        cmd.notes.append("--tripinfo-output in --sumo-args: your tripinfo file wins, so this run has no network "
+                         "totals (use --sumo-output tripinfo for both)")
+    elif out_dir is not None:
+        cmd.network_file = Path(out_dir) / ".network-tripinfo.parquet"
+        cmd.network_hidden = True
+        cmd.argv += ["--tripinfo-output", str(cmd.network_file), "--tripinfo-output.write-unfinished", "true"]
+        cmd.settings["tripinfo-output"] = ("(for the network totals; not kept)", "sumo-eacc")
 
 
 def prepare_outputs(cmd: SumoCommand) -> None:
@@ -313,6 +356,9 @@ def prepare_outputs(cmd: SumoCommand) -> None:
         partial.parent.mkdir(parents=True, exist_ok=True)
         if partial.exists():
             partial.unlink()
+    if cmd.network_hidden and cmd.network_file is not None:
+        cmd.network_file.parent.mkdir(parents=True, exist_ok=True)
+        cmd.discard_network_file()
 
 
 _LABELS = {"step-length": "step length {} s (fixed)", "seed": "seed {} (--seed)", "begin": "begin {} s (--begin)",
@@ -329,7 +375,10 @@ def describe(cmd: SumoCommand) -> str:
         if who == "sumo-eacc" and name in _LABELS:
             ours.append(_LABELS[name].format(value))
         elif who == "sumo-eacc" and name in OUTPUT_OPTIONS.values():
-            outs.append(value)
+            if not value.startswith("("):   # the network totals' hidden tripinfo is not an output
+                outs.append(value)
+        elif who == "sumo-eacc" and name == "device.emissions.probability":
+            ours.append("network totals from tripinfo with the emissions device on every vehicle")
         elif who == "peer":
             peer.append(f"--{name} {value}")
         elif who == "user":

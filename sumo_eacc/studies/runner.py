@@ -58,6 +58,16 @@ def number(name: str, value, kind=float, lo=None, hi=None, lo_open=False):
     return v
 
 
+def on_off(name: str, value) -> bool:
+    """An on/off option (``True``/``False`` or the text ``on``/``off``)."""
+    if isinstance(value, bool):
+        return value
+    text = str(value).strip().lower()
+    if text not in ("on", "off"):
+        raise InputError(f"{name} must be 'on' or 'off', got {value!r}")
+    return text == "on"
+
+
 def fuel_accounting(start_stop=None, fuel_cutoff=None, restart_fuel_g=None):
     """The run's ``FuelAccounting`` from the --start-stop / --fuel-cutoff / --restart-fuel-g
     values (None: defaults)."""
@@ -107,6 +117,8 @@ class RunRequest:
     out_dir: Path | None = None            # None: out/<scenario>-<controller>-N<h>
     progress: bool = False
     sumo_warnings: bool = False
+    #: network totals of all vehicles from SUMO's tripinfo (``cosim.network``): True/"on" or False/"off"
+    network: bool | str = True
     command: str = "sumo-eacc run"         # recorded in summary.json config.command
     run_config: Mapping[str, Any] = field(default_factory=dict)   # more keys for summary.json config
     # derived in __post_init__
@@ -144,6 +156,7 @@ class RunRequest:
         set_("buses_all", buses_all)
         set_("bus_lines", lines)
         self._check_sumo_options()
+        set_("network", on_off("--network", self.network))
         if registry.is_peer(ctrl):
             for name, val in (("--horizon", self.horizon), ("--prediction", self.prediction),
                               ("--solver", self.solver), ("--solver-time-limit-ms", self.solver_time_limit_ms),
@@ -327,7 +340,7 @@ def run_one(request: RunRequest, before_start: Callable[[PreparedRun], None] | N
                       gui=r.gui, progress=r.progress, out_dir=prep.out_dir, trace_format=r.trace_format,
                       run_config=run_config(prep), bus_params=r.bus_params, fuel_accounting=prep.accounting,
                       begin_s=r.begin_s, sumo_args=r.sumo_args, sumo_outputs=r.sumo_outputs,
-                      sumo_output_format=r.sumo_output_format, sumo_warnings=r.sumo_warnings)
+                      sumo_output_format=r.sumo_output_format, sumo_warnings=r.sumo_warnings, network=r.network)
     sim = run_simulation(prep.scenario, prep.factory, opts)
     drop_stale(prep.out_dir, sim.files)
     return RunResult(prep, sim)
