@@ -27,10 +27,11 @@ What is read (libsumo, per bus and step)
   links without priority stays SUMO's job (the driver's yield speed mode).
 * ``vehicle.getNextLinks(bus)``: the junctions ahead (entry = end of the lane before it, via
   lane, exit lane). The exit of the next junction is *blocked* (``exit_blocked``) when the space
-  behind the most upstream slow vehicle (< ``BLOCKER_MPS``) on the exit lane (and the lanes after
-  it, while the bus would not fit on one), less what the moving vehicles behind it will take when
-  they queue up, is shorter than the bus plus its minGap; the vehicles already on the bus's via
-  lane ahead of it take their share of that space too. A stop line of the bus's next light that
+  behind the most upstream vehicle that will stand on the exit lane (and the lanes after it,
+  while the bus would not fit on one) is shorter than the bus plus its minGap (``queue_tail``: a
+  slow vehicle (< ``BLOCKER_MPS``), one driving to a stop of its own there, and the moving
+  vehicles that will queue up behind either); the vehicles already on the bus's via lane ahead
+  of it take their share of that space too. A stop line of the bus's next light that
   is not green (``vehicle.getNextTLS``) closer behind the exit than that counts as a standing
   vehicle there (Berlin 1769589022: a bus waited at a red 6 m behind the junction, front inside).
 
@@ -211,6 +212,47 @@ def exit_blocked(free_m: float, blocker_speed_mps: float, need_m: float) -> bool
     return free_m < need_m and blocker_speed_mps < BLOCKER_MPS
 
 
+@dataclass(frozen=True)
+class ExitVehicle:
+    """A vehicle on the lanes after a junction's exit, along them from the exit."""
+
+    vehicle_id: str
+    front_m: float
+    length_m: float
+    speed_mps: float
+    stop_front_m: float = INF   # its next stop ends here on these lanes (INF: none; read if moving)
+
+
+def queue_tail(vehicles, gap_m: float) -> tuple[float, float, str]:
+    """(where the back of the most upstream vehicle that will stand on the exit lanes will be, the
+    speed of the vehicle that stands first in that queue, its id); (INF, INF, '') if none will.
+
+    A vehicle stands there when it is slow already (< ``BLOCKER_MPS``), when it is driving to a
+    stop of its own on these lanes (it halts with its front at the stop's end: a bus rolling up
+    to a stop right after the junction -- shared corridor, busN.2 left a queue behind busN.1 at
+    1.5 m/s and dwelt 15 m further on while a bus entered behind the cars that queued behind it),
+    or when one ahead of it will (it queues up ``gap_m`` behind that one's back). Moving vehicles
+    ahead of every standing one drive away."""
+    limit, tail = INF, (INF, INF, "")
+    root_speed, root = INF, ""
+    for v in sorted(vehicles, key=lambda c: -c.front_m):      # downstream first
+        if v.speed_mps < BLOCKER_MPS:
+            front = v.front_m
+            if not root:
+                root_speed, root = v.speed_mps, v.vehicle_id
+        elif v.stop_front_m < INF and v.stop_front_m >= v.front_m - 0.5:
+            front = min(v.stop_front_m, limit)
+            if not root:
+                root_speed, root = 0.0, v.vehicle_id
+        elif limit < INF:
+            front = limit
+        else:
+            continue
+        tail = (front - v.length_m, root_speed, root)
+        limit = front - v.length_m - gap_m
+    return tail
+
+
 def is_link_leader(leader_lane: str, bus_lane: str, ahead: JunctionAhead | None) -> bool:
     """A leader SUMO reports on an internal lane of the junction ahead that is not the bus's own
     via lane (an MSLink "link leader"): a vehicle crossing or merging in front of the bus before
@@ -290,27 +332,32 @@ class JunctionGuard:
         return out
 
     def exit_space(self, ahead: JunctionAhead) -> tuple[float, float, str, float]:
-        """(free metres the bus would have after the junction, the speed of the slow vehicle that
-        bounds them, its id, the metres the bus needs there). The space is behind the most
-        upstream slow vehicle on the exit lane (and the lanes after it, while the bus would not fit
-        on them), less what the vehicles between it and the junction will take when they queue
-        up behind it (length + the bus's minGap each), and what the vehicles already on the
-        bus's via lane ahead of it take."""
+        """(free metres the bus would have after the junction, the speed of the vehicle that
+        bounds them, its id, the metres the bus needs there): ``queue_tail`` of the vehicles on the
+        exit lane (and the lanes after it, while the bus would not fit on them), and the bus needs
+        its length + minGap plus what the vehicles already on its via lane ahead of it take."""
         V, L = self.sim.vehicle, self.sim.lane
         need = self.length + self.min_gap
         for vid in L.getLastStepVehicleIDs(ahead.via_lane):
             if vid != self.veh:
                 need += self._foe_type(vid)[0] + self.min_gap
-        lane, seen, queued = ahead.exit_lane, 0.0, 0.0
+        lane, seen, queued, cars = ahead.exit_lane, 0.0, 0.0, []
         for _ in range(4):     # the lanes after the exit while the bus would not fit on them
-            ids = [v for v in L.getLastStepVehicleIDs(lane) if v != self.veh]
-            ids.sort(key=lambda v: float(V.getLanePosition(v)))        # upstream first
-            for vid in ids:
-                length = self._foe_type(vid)[0]
-                if float(V.getSpeed(vid)) < BLOCKER_MPS:
-                    back = float(V.getLanePosition(vid)) - length
-                    return seen + back - queued, float(V.getSpeed(vid)), vid, need
-                queued += length + self.min_gap   # moving: it queues up behind the slow one
+            for vid in L.getLastStepVehicleIDs(lane):
+                if vid == self.veh:
+                    continue
+                length, speed = self._foe_type(vid)[0], float(V.getSpeed(vid))
+                front = seen + float(V.getLanePosition(vid))
+                stop_front = INF
+                if speed >= BLOCKER_MPS:
+                    queued += length + self.min_gap
+                    nxt_stop = V.getStops(vid, 1)
+                    if nxt_stop and nxt_stop[0].lane == lane:
+                        stop_front = seen + float(nxt_stop[0].endPos)
+                cars.append(ExitVehicle(vid, front, length, speed, stop_front))
+            free, v_block, blocker = queue_tail(cars, self.min_gap)
+            if math.isfinite(free):
+                return free, v_block, blocker, need
             seen += self._length(lane)
             if seen - queued >= need:
                 break

@@ -80,6 +80,72 @@ def test_exit_blocked_needs_a_slow_vehicle_and_too_little_room():
     assert not J.exit_blocked(free_m=math.inf, blocker_speed_mps=math.inf, need_m=14.5)
 
 
+def test_queue_tail_counts_standing_vehicles_those_driving_to_a_stop_and_their_queue():
+    EV = J.ExitVehicle
+    # nothing will stand: every vehicle drives on
+    assert J.queue_tail([EV("a", 30.0, 5.0, 8.0), EV("b", 10.0, 5.0, 3.0)], 2.5) == (math.inf, math.inf, "")
+    # a standing one at 20 m (back 8 m) and a moving car behind it: that car queues 2.5 m behind it
+    assert J.queue_tail([EV("bus", 20.0, 12.0, 0.0), EV("car", 4.0, 5.0, 3.0)], 2.5) == (0.5, 0.0, "bus")
+    # a bus rolling at 1.5 m/s to its stop ending at 30 m stands there (back 18 m), the car queues
+    tail = J.queue_tail([EV("bus", 15.0, 12.0, 1.5, stop_front_m=30.0), EV("car", 2.0, 5.0, 2.0)], 2.5)
+    assert tail == (10.5, 0.0, "bus")
+    # ... but behind a bus already dwelling there (back 18 m) it halts 2.5 m behind that one
+    tail = J.queue_tail([EV("busA", 30.0, 12.0, 0.0), EV("busB", 10.0, 12.0, 1.5, stop_front_m=30.0)], 2.5)
+    assert tail == (3.5, 0.0, "busA")
+    # a stop it has already passed is not where it stands; one far down the lane leaves room
+    assert J.queue_tail([EV("bus", 15.0, 12.0, 4.0, stop_front_m=5.0)], 2.5)[0] == math.inf
+    assert J.queue_tail([EV("bus", 15.0, 12.0, 4.0, stop_front_m=250.0)], 2.5)[0] == 238.0
+
+
+class _Stop:
+    def __init__(self, lane, end):
+        self.lane, self.endPos = lane, end
+
+
+class _FakeSim:
+    """The libsumo calls ``JunctionGuard.exit_space`` makes, on one exit lane AE_0 (300 m)."""
+
+    def __init__(self, cars):   # cars: id -> (lane, pos, speed, length, next stop or None)
+        cars = dict(cars)
+        me = self
+
+        class vehicle:
+            getSpeed = staticmethod(lambda v: cars[v][2])
+            getLanePosition = staticmethod(lambda v: cars[v][1])
+            getLength = staticmethod(lambda v: cars[v][3])
+            getDecel = staticmethod(lambda v: 4.5)
+            getWidth = staticmethod(lambda v: 2.5)
+            getStops = staticmethod(lambda v, n=0: [cars[v][4]] if cars[v][4] else [])
+
+        class lane:
+            getLastStepVehicleIDs = staticmethod(lambda ln: [v for v, c in cars.items() if c[0] == ln])
+            getLength = staticmethod(lambda ln: 300.0)
+            getLinks = staticmethod(lambda ln: [])
+
+        me.vehicle, me.lane = vehicle, lane
+
+
+def test_exit_space_sees_a_bus_rolling_up_to_its_stop_just_after_the_junction():
+    """Shared corridor (test_junction_scenarios): busN.2 leaves a queue at 1.5 m/s to dwell at the
+    stop s1 that ends 30 m into the exit lane; two cars follow it. Before queue_tail the exit
+    looked free (every vehicle on it moving) and a bus entered the junction behind those cars
+    and stood in it 17.8 s."""
+    cars = {"ego": ("WA_0", 190.0, 13.3, 12.0, None),
+            "busN.2": ("AE_0", 14.6, 1.5, 12.0, _Stop("AE_0", 30.0)),
+            "busN.1": ("AE_0", 39.9, 4.6, 12.0, _Stop("EF_0", 180.0)),
+            "car.14": (":A_1_0", 3.0, 3.7, 5.0, None)}
+    g = J.JunctionGuard(_FakeSim(cars), "ego", 12.0, 2.5, 0.2)
+    ahead = J.JunctionAhead("A", 100.0, ":A_1_0", "AE_0", 11.2)
+    free, v_block, blocker, need = g.exit_space(ahead)
+    assert (free, v_block, blocker) == (18.0, 0.0, "busN.2")
+    assert need == 12.0 + 2.5 + 5.0 + 2.5          # car.14 on the via lane ahead takes its share
+    assert J.exit_blocked(free, v_block, need)
+    # once it has left for a stop on another lane, the exit is free
+    cars["busN.2"] = ("AE_0", 60.0, 6.0, 12.0, _Stop("EF_0", 180.0))
+    g = J.JunctionGuard(_FakeSim(cars), "ego", 12.0, 2.5, 0.2)
+    assert g.exit_space(ahead)[0] == math.inf
+
+
 def test_the_stop_reaches_the_controller_as_a_red_light_outside_the_green_wave():
     light = J.JunctionStop(12.0, "exit", "car", "A").as_light()
     assert light.kind == "junction" and light.distance_m == 12.0 and light.current_state == "R"

@@ -218,12 +218,11 @@ def test_bus_stop_at_the_end_of_a_turn_lane_with_the_exit_backed_up(tmp_path):
 
 
 # ------------------------------------------------------------------------------ shared corridor
-@pytest.mark.slow  # CI time: a known failure (54 s); run with -m slow
-@pytest.mark.xfail(strict=True, reason=(
-    "issue 20, open: since the MPC drives at its reference (dd0b36b) busW.3 approaches junction A "
-    "at 13.9 m/s behind a car that queues behind the bus dwelling at s1 just after A; the junction "
-    "guard never flags the exit as blocked (junction_stop_m NaN throughout) and the bus stands 17.8 s "
-    "inside A. Passed at d3905f0, when the bus approached at ~10 m/s."))
+# CI time (~50 s). It failed from dd0b36b (the MPC at its reference speed) until queue_tail: busW.3
+# approached A at 13.9 m/s behind two cars following busN.2, which rolled at 1.5 m/s from a queue
+# to its dwell at s1; the exit looked free (every vehicle on it moving), the bus entered behind
+# the cars and stood 17.8 s inside A. tests/cosim/test_junction_guard.py has the fast unit guard.
+@pytest.mark.slow
 def test_two_lines_sharing_a_corridor_and_its_stops(tmp_path):
     """Lines W and N join at junction A and share the corridor A-E-F with a stop just after A
     (its start 4 m into AE) and one on EF: a bus arriving while another dwells right after the
