@@ -222,7 +222,9 @@ def account_rows(model: BusModel, dt_s: float, v_mps, a_mps2, grade_rad, engine_
     Returns per-row arrays: ``fuel_g_s`` (restart fuel included on the restart row, so
     Σ fuel_g_s·dt is the total), ``fuel_allon_g_s`` (the same rows with the engine on throughout,
     no restarts: the speed profile's own fuel), ``engine_on`` (the engine state after the policy),
-    ``restart`` and ``engine_off_traction`` (bool), ``standstill``, ``gear``, ``traction``, ``brake``.
+    ``restart`` and ``engine_off_traction`` (bool), ``standstill``, ``gear``, ``traction``, ``brake``,
+    ``beyond_engine`` (bool: moving, and the traction or braking asked is more than the bus can
+    deliver; such a row is charged at the full-load limit, ``_core``).
     """
     acc = accounting or FuelAccounting()
     v = np.maximum(np.asarray(v_mps, float), 0.0)
@@ -250,7 +252,8 @@ def account_rows(model: BusModel, dt_s: float, v_mps, a_mps2, grade_rad, engine_
     fuel = np.where(on, fuel_allon, 0.0) + restart * (acc.restart_g(model) / dt_s)
     return {"fuel_g_s": fuel, "fuel_allon_g_s": fuel_allon, "engine_on": on, "restart": restart,
             "engine_off_traction": off_traction, "standstill": still,
-            "gear": np.where(on, r["gear"], -1).astype(int), "traction": traction, "brake": r["brake"]}
+            "gear": np.where(on, r["gear"], -1).astype(int), "traction": traction, "brake": r["brake"],
+            "beyond_engine": (~still) & (~np.asarray(r["feasible"], bool))}
 
 
 def fuel_parts(dt_s: float, fuel_g_s, fuel_allon_g_s, engine_on, standstill, restart,

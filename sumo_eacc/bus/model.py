@@ -13,9 +13,9 @@ import numpy as np
 
 from .engine import EngineMap, advisor_map_dir, load_engine_map
 from .fit import GearFit, RegionGrid, fit_gears, region_grid
-from .gearbox import best_gear, gear_speed_limits_mps, launch_speed_mps
+from .gearbox import best_gear, gear_speed_limits_mps, launch_speed_mps, max_traction_N
 from .params import BusParams
-from .resistance import AeroLinearization, aero_force_N, aero_linearization, rolling_force_N
+from .resistance import AeroLinearization, aero_force_N, aero_linearization, grade_force_N, rolling_force_N
 
 #: "light load" of gear_for_speed: flat-road resistance at v plus this gentle acceleration
 LIGHT_LOAD_ACCEL_MPS2 = 0.2
@@ -47,6 +47,17 @@ class BusModel:
         """Vectorized :meth:`gear_for`."""
         g, _ = best_gear(self.params, self.engine, v_mps, force_N)
         return np.asarray(g, int)
+
+    def full_load_accel_mps2(self, v_mps, grade_rad=0.0):
+        """The most the bus can accelerate at v: full-load traction of its strongest gear there
+        (launch slip in 1st gear included) minus rolling, grade and aero resistance, over m_eq.
+        What any driver of this bus can do; the SUMO peers get it as their vType's
+        ``maxAccelProfile`` (``cosim.peers``)."""
+        p = self.params
+        v = np.maximum(np.asarray(v_mps, float), 0.0)
+        ft = np.max(max_traction_N(p, self.engine, v), axis=0)
+        resist = rolling_force_N(p, grade_rad) + grade_force_N(p, grade_rad) + aero_force_N(p, v)
+        return (ft - resist) / p.equivalent_mass_kg
 
     def light_load_N(self, v_mps):
         """Representative light traction at v: flat-road rolling + aero + m_eq·0.2 m/s²."""

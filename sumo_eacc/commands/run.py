@@ -248,7 +248,7 @@ def _say_before_start(prep) -> None:
     if is_peer(r.controller):
         from ..cosim.peers import make_peer
 
-        peer = make_peer(r.controller)
+        peer = make_peer(r.controller, bus_params=r.bus_params)
     until = r.until_s if r.until_s is not None else scenario.until_s
     cmd = sumo_command.build(scenario, until_s=until, seed=r.seed, begin_s=r.begin_s, gui=r.gui,
                              user_args=r.sumo_args, peer=peer, bus_ids=scenario.sumo_bus_ids(until),

@@ -7,7 +7,9 @@ overrun cut-off), so two runs compare under the same rules whatever drove them. 
 - ``engine_cmd_on`` -- the engine state the driver commanded (peers and the lead: always on);
 - ``engine_on`` -- the engine state after the policy (what the fuel is counted with);
 - ``fuel_g_s`` (restart fuel on the restart row), ``fuel_allon_g_s`` (the same rows with the engine
-  on throughout: the speed profile's own fuel), ``engine_restart``, ``engine_off_traction``;
+  on throughout: the speed profile's own fuel), ``engine_restart``, ``engine_off_traction``,
+  ``beyond_engine`` (the row asks more traction than the engine can give at full load: a driver
+  stronger than the bus; charged at the full-load limit);
 - ``fuel_hbefa_g_s`` -- SUMO's HBEFA4 rate, zero while the accounted engine is off, plus the same
   restart fuel, so HBEFA4 is an independent engine map under the same accounting; SUMO's own
   value is kept as ``fuel_hbefa_raw_g_s``;
@@ -55,6 +57,7 @@ def fuel_columns(df: pd.DataFrame, notes: list[str], bus_params=None, accounting
     on = np.ones(len(df), bool)
     restart = np.zeros(len(df), bool)
     off_tr = np.zeros(len(df), bool)
+    beyond = np.zeros(len(df), bool)
     standstill = np.zeros(len(df), bool)
     gear = np.full(len(df), -1, "int64")
     order = df.sort_values(["vehicle_id", "time_s"], kind="stable").index if "vehicle_id" in df else df.index
@@ -74,12 +77,14 @@ def fuel_columns(df: pd.DataFrame, notes: list[str], bus_params=None, accounting
         cols["brake_N"][rows] = r["brake"]
         on[rows], restart[rows], off_tr[rows], gear[rows] = r["engine_on"], r["restart"], r["engine_off_traction"], r["gear"]
         standstill[rows] = r["standstill"]
+        beyond[rows] = r["beyond_engine"]
     for k, col in cols.items():
         df[k] = col
     df["engine_on"] = on
     df["engine_restart"] = restart
     df["engine_off_traction"] = off_tr
     df["standstill"] = standstill
+    df["beyond_engine"] = beyond
     df["gear"] = gear
     if "fuel_hbefa_g_s" in df:
         raw = df["fuel_hbefa_g_s"].to_numpy(float)

@@ -23,10 +23,19 @@ shipped corridor (trace identical to ``sumo``) and barely on city_grid (+0.04 % 
 settings the corridor bus uses 0.6 % less fuel and the city_grid fleet 5.2 % less (README).
 ``--sumo-args "--device.glosa.range 500"`` changes any of them.
 
-ACC / IDM: a copy of the bus's own vType (every attribute and ``<param>`` kept) with only
-``carFollowModel`` changed is loaded as an additional file (``sumo_additional``), and the bus is
-switched to it when it departs (``on_depart``: ``vehicle.setType``). The other vehicles keep their
-models.
+The same bus for every driver: every peer drives a copy of the bus's own vType (every attribute
+and ``<param>`` kept), loaded as an additional file (``sumo_additional``); the bus is switched to
+it when it departs (``on_depart``: ``vehicle.setType``). The copy adds SUMO's speed-dependent
+acceleration limit (``speedTable`` + ``maxAccelProfile``, SUMO >= 1.21): at each speed the
+smaller of the vType's ``accel`` and what the bus model's engine can do at full load on a flat
+road (``BusModel.full_load_accel_mps2``, strongest gear). Without it SUMO's driver accelerated at
+a constant 1.0 m/s² up to 13.9 m/s, which the engine cannot deliver above ~11 m/s (0.70 m/s² at
+14 m/s): 83 of 350 accelerating steps of the paper_corridor_spat peer needed more traction than
+the engine has, and the fuel accounting charged them at the full-load limit instead — a stronger
+bus than the one the MPCs drive. Grades are not in the profile (SUMO's Krauss ignores them);
+steps that still exceed the engine are counted in the summary (``traction_infeasible_steps``).
+A vType that defines its own ``maxAccelProfile`` keeps it. ACC / IDM change ``carFollowModel``
+in the copy too. The other vehicles keep their types.
 
 A peer implements the controller protocol with ``passive = True``: the driver never calls
 setSpeed for it, only observes; ``step(obs)`` returns a Command that *describes* what SUMO did
@@ -69,18 +78,105 @@ def is_peer(name: str) -> bool:
     return str(name).lower() in PEERS
 
 
+#: speeds of the peers' ``speedTable`` (SUMO interpolates ``maxAccelProfile`` linearly), m/s
+PROFILE_SPEEDS_MPS = tuple(float(v) for v in range(0, 31))
+#: SUMO's default ``accel`` of vClass bus (a vType without ``accel``), m/s²
+#: (sumo.dlr.de/docs/Vehicle_Type_Parameter_Defaults.html)
+SUMO_BUS_DEFAULT_ACCEL_MPS2 = 1.2
+
+
+#: each knot of the profile is the engine's least full-load acceleration within this window
+#: around it (m/s): SUMO interpolates linearly between knots at the step's start speed and the
+#: accounting charges the step at its end speed, so the knots must hold for both across a
+#: gear change (2nd gear ends at 10.75 m/s)
+PROFILE_WINDOW_MPS = (-1.0, 1.25)
+
+
+def engine_accel_profile(model, accel_cap_mps2: float) -> tuple[str, str]:
+    """(``speedTable``, ``maxAccelProfile``) attribute values: at each speed knot the smaller of
+    ``accel_cap_mps2`` and the least full-load acceleration of the bus on a flat road within
+    ``PROFILE_WINDOW_MPS`` of it (never negative), three decimals, rounded down."""
+    import numpy as np
+
+    v = np.asarray(PROFILE_SPEEDS_MPS, float)
+    lo, hi = PROFILE_WINDOW_MPS
+    grid = np.arange(0.0, v[-1] + hi + 0.005, 0.01)
+    env = model.full_load_accel_mps2(grid)
+    a = np.array([env[(grid >= x + lo - 1e-9) & (grid <= x + hi + 1e-9)].min() for x in v])
+    a = np.clip(np.minimum(a, float(accel_cap_mps2)), 0.0, None)
+    return " ".join(f"{x:g}" for x in v), " ".join(f"{np.floor(x * 1000) / 1000:.3f}" for x in a)
+
+
 class SumoPeer:
-    """SUMO's own driver for the bus (its vType's car-following model)."""
+    """SUMO's own driver for the bus (its vType's car-following model, within the engine's
+    full-load acceleration: module doc)."""
 
     name = "sumo"
     passive = True
     horizon = 0
+    #: the vType copies' id suffix
+    type_suffix = "engine"
 
-    def __init__(self, dt_s: float = 0.2):
+    def __init__(self, dt_s: float = 0.2, bus_params=None):
         self.dt_s = dt_s
+        self.bus_params = bus_params
 
     def reset(self) -> None:
         pass
+
+    def type_id(self, vtype: str) -> str:
+        return f"{vtype}@{self.type_suffix}"
+
+    def copy_attrs(self, attrs: dict) -> dict:
+        """The copy's attributes from the original's (a subclass changes the model)."""
+        return attrs
+
+    def keep_child(self, child) -> bool:
+        return True
+
+    def sumo_additional(self, scenario) -> str:
+        """An additional file with a copy of every bus vType of the scenario (module doc)."""
+        from ..bus.model import load_bus_model
+
+        model = load_bus_model(self.bus_params)
+        root = ET.Element("additional")
+        seen: set[str] = set()
+
+        def add(attrs: dict, children=()):
+            attrs = self.copy_attrs(dict(attrs))
+            if "maxAccelProfile" not in attrs:
+                cap = float(attrs.get("accel", SUMO_BUS_DEFAULT_ACCEL_MPS2))
+                attrs["speedTable"], attrs["maxAccelProfile"] = engine_accel_profile(model, cap)
+            el = ET.SubElement(root, "vType", attrs)
+            for child in children:
+                if self.keep_child(child):
+                    el.append(child)
+
+        for f in list(scenario.route_files) + list(scenario.additional_files):
+            try:
+                doc = _read_root(Path(f))
+            except (OSError, ET.ParseError, EOFError):
+                continue
+            for vt in doc.iter("vType"):
+                vid = vt.get("id", "")
+                if not vid or vid in seen or vt.get("vClass", "passenger") != "bus":
+                    continue
+                seen.add(vid)
+                attrs = {k: v for k, v in vt.attrib.items() if k not in ("probability",)}
+                attrs["id"] = self.type_id(vid)
+                add(attrs, list(vt))
+        if "DEFAULT_BUSTYPE" not in seen:
+            add({"id": self.type_id("DEFAULT_BUSTYPE"), "vClass": "bus"})
+        return ET.tostring(root, encoding="unicode")
+
+    def on_depart(self, sim, vid: str) -> str | None:
+        cur = sim.vehicle.getTypeID(vid)
+        try:
+            sim.vehicle.setType(vid, self.type_id(cur))
+        except Exception:  # noqa: BLE001 - no such copy: the vType is not of vClass bus in the files
+            return (f"{vid}: vType {cur} is not a bus vType of the route files; SUMO drives it with "
+                    f"its own vType ({self.name}), without the engine's acceleration limit")
+        return None
 
     def sumo_args(self, bus_ids) -> list[str]:
         return []
@@ -98,8 +194,8 @@ class GlosaPeer(SumoPeer):
 
     name = "glosa"
 
-    def __init__(self, dt_s: float = 0.2, settings: dict | None = None):
-        super().__init__(dt_s)
+    def __init__(self, dt_s: float = 0.2, settings: dict | None = None, bus_params=None):
+        super().__init__(dt_s, bus_params)
         self.settings = dict(GLOSA if settings is None else settings)
 
     def sumo_args(self, bus_ids) -> list[str]:
@@ -122,59 +218,29 @@ def _read_root(path: Path):
 class CarFollowPeer(SumoPeer):
     """SUMO's driver with another of SUMO's car-following models on the bus (see module doc)."""
 
-    def __init__(self, model: str, dt_s: float = 0.2):
-        super().__init__(dt_s)
+    def __init__(self, model: str, dt_s: float = 0.2, bus_params=None):
+        super().__init__(dt_s, bus_params)
         self.model = model
         self.name = model.lower()
+        self.type_suffix = model
 
-    def type_id(self, vtype: str) -> str:
-        return f"{vtype}@{self.model}"
+    def copy_attrs(self, attrs: dict) -> dict:
+        attrs["carFollowModel"] = self.model
+        return attrs
 
-    def sumo_additional(self, scenario) -> str:
-        """An additional file with a copy of every bus vType, ``carFollowModel`` = this model."""
-        root = ET.Element("additional")
-        seen: set[str] = set()
-        for f in list(scenario.route_files) + list(scenario.additional_files):
-            try:
-                doc = _read_root(Path(f))
-            except (OSError, ET.ParseError, EOFError):
-                continue
-            for vt in doc.iter("vType"):
-                vid = vt.get("id", "")
-                if not vid or vid in seen or vt.get("vClass", "passenger") != "bus":
-                    continue
-                seen.add(vid)
-                attrs = {k: v for k, v in vt.attrib.items() if k not in ("probability",)}
-                attrs["id"] = self.type_id(vid)
-                attrs["carFollowModel"] = self.model
-                el = ET.SubElement(root, "vType", attrs)
-                for child in vt:
-                    if child.tag != "carFollowing":   # an explicit <carFollowing-...> of the old model
-                        el.append(child)
-        if "DEFAULT_BUSTYPE" not in seen:
-            ET.SubElement(root, "vType", {"id": self.type_id("DEFAULT_BUSTYPE"), "vClass": "bus",
-                                          "carFollowModel": self.model})
-        return ET.tostring(root, encoding="unicode")
-
-    def on_depart(self, sim, vid: str) -> str | None:
-        cur = sim.vehicle.getTypeID(vid)
-        new = self.type_id(cur)
-        try:
-            sim.vehicle.setType(vid, new)
-        except Exception:  # noqa: BLE001 - no such copy: the vType is not of vClass bus in the files
-            return (f"{vid}: vType {cur} is not a bus vType of the route files; it keeps its own "
-                    f"car-following model, not {self.model}")
-        return None
+    def keep_child(self, child) -> bool:
+        return child.tag != "carFollowing"   # an explicit <carFollowing-...> of the old model
 
 
-def make_peer(name: str, dt_s: float = 0.2):
+def make_peer(name: str, dt_s: float = 0.2, bus_params=None):
+    """The peer ``name``; ``bus_params`` is the bus whose engine limits its acceleration."""
     name = str(name).lower()
     if name == "sumo":
-        return SumoPeer(dt_s)
+        return SumoPeer(dt_s, bus_params)
     if name == "glosa":
-        return GlosaPeer(dt_s)
+        return GlosaPeer(dt_s, bus_params=bus_params)
     if name == "acc":
-        return CarFollowPeer("ACC", dt_s)
+        return CarFollowPeer("ACC", dt_s, bus_params)
     if name == "idm":
-        return CarFollowPeer("IDM", dt_s)
+        return CarFollowPeer("IDM", dt_s, bus_params)
     raise InputError(f"unknown peer {name!r}; choose from {', '.join(PEERS)}")

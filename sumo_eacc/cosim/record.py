@@ -210,6 +210,7 @@ def _engine_summary(df: pd.DataFrame, dt: float, config: dict | None) -> dict:
                        df["standstill"].to_numpy(bool), df["engine_restart"].to_numpy(bool), restart_g)
     return {"engine_off_steps": int((~on).sum()),
             "engine_off_traction_steps": int(df["engine_off_traction"].to_numpy(bool).sum()),
+            "beyond_engine_steps": int(df["beyond_engine"].to_numpy(bool).sum()) if "beyond_engine" in df else 0,
             "engine_restarts": parts["restarts"],
             "fuel_parts_g": {k: _f(v) for k, v in parts.items() if k != "restarts"}}
 
@@ -221,7 +222,7 @@ def _events(s: dict) -> dict:
 
 
 _SUM_KEYS = ("distance_km", "fuel_g", "fuel_hbefa_g", "engine_off_time_s", "engine_off_steps",
-             "engine_off_traction_steps", "engine_restarts", "collisions",
+             "engine_off_traction_steps", "beyond_engine_steps", "engine_restarts", "collisions",
              "red_light_violations", "bus_stops_served", "bus_stops_missed", "stops_at_red",
              "emergency_brakes", "sumo_overrides", "speeding_time_s", "junction_standing_s", "teleports", "vanished",
              "cut_ins", "leader_vanished", "program_changes")

@@ -264,8 +264,8 @@ def controller_factory(request: RunRequest, overrides: Mapping, bus_params=None)
     if registry.is_peer(ctrl):
         from ..cosim.peers import make_peer
 
-        make_peer(ctrl)
-        return (lambda vid: make_peer(ctrl)), None
+        make_peer(ctrl, bus_params=bus_params)
+        return (lambda vid: make_peer(ctrl, bus_params=bus_params)), None
     from ..bus.model import load_bus_model
     from ..mpc.controller import MPCController
     from ..mpc.settings import MPCSettings

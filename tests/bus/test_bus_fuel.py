@@ -174,3 +174,18 @@ def test_parser_and_evaluation_fuzz(model, rows, header, junk):
         assert "\n" not in str(exc)
         return
     assert np.isfinite(r.fuel_g) and r.fuel_g >= 0 and r.distance_km >= 0
+
+
+@pytest.mark.parametrize("grade", [0.0, 0.03])
+def test_full_load_accel_is_the_edge_of_what_the_engine_delivers(any_model, grade):
+    """BusModel.full_load_accel_mps2 is where step_fuel turns infeasible: just below it some gear
+    delivers the traction, just above none does (launch speeds included); it falls with speed
+    above the launch, as the full-load power of a diesel spread over more speed does."""
+    v = np.array([0.5, 2.0, 5.0, 7.0, 9.0, 10.74, 10.76, 12.0, 13.9, 16.0, 19.0])
+    a = any_model.full_load_accel_mps2(v, grade)
+    for vi, ai in zip(v, a):
+        assert step_fuel(any_model, vi, ai - 0.01, grade, True).feasible, vi
+        assert not step_fuel(any_model, vi, ai + 0.01, grade, True).feasible, vi
+    hi = any_model.full_load_accel_mps2(np.arange(8.0, 20.0, 0.5))
+    assert np.all(np.diff(hi) < 0)
+    assert any_model.full_load_accel_mps2(12.0, 0.03) < any_model.full_load_accel_mps2(12.0, 0.0)

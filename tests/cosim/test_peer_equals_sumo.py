@@ -4,8 +4,10 @@ scenario run with plain libsumo (no plugin), on networks/city_grid (``--buses al
 actuated-light scenario of test_actuated_light.py (as it is, and with a ``parking="1"`` stop after
 the light, 20 s dwell, for every bus of the flow).
 
-The plugin only reads SUMO (and sets the emission class the HBEFA4 fuel column uses): nothing it
-does may change how SUMO drives a passive peer. Before the parking-stop fix (e0cd368) the monitor
+The plugin only reads SUMO (and sets the emission class the HBEFA4 fuel column uses) and puts the
+bus in a copy of its vType limited to the engine's full-load acceleration (``cosim.peers``; the
+reference run below loads the same copy and switches each bus to it when it departs): nothing
+else it does may change how SUMO drives a passive peer. Before the parking-stop fix (e0cd368) the monitor
 declared a parked bus's stop missed and the driver deleted it, cutting the dwell to ~0.2 s.
 """
 
@@ -30,9 +32,9 @@ DT = 0.2
 #: per bus: the stops it stood at (getStopState bit 0) in order, the time it stood at each, arrival
 REFERENCE = r"""
 import json, sys, libsumo as ls
-cfg, until = sys.argv[1], float(sys.argv[2])
+cfg, until, adds = sys.argv[1], float(sys.argv[2]), sys.argv[3]
 ls.start(["sumo", "-c", cfg, "--step-length", "0.2", "--seed", "42", "--no-step-log", "true",
-          "--no-warnings", "true"])
+          "--no-warnings", "true", "--additional-files", adds])
 buses, stood, arrival, served = set(), {}, {}, {}
 t = 0.0
 while ls.simulation.getMinExpectedNumber() > 0 and t < until - 1e-9:
@@ -40,6 +42,7 @@ while ls.simulation.getMinExpectedNumber() > 0 and t < until - 1e-9:
     for v in ls.simulation.getDepartedIDList():
         if ls.vehicle.getVehicleClass(v) == "bus":
             buses.add(v)
+            ls.vehicle.setType(v, ls.vehicle.getTypeID(v) + "@engine")
     for v in ls.simulation.getArrivedIDList():
         if v in buses:
             arrival[v] = t
@@ -78,9 +81,19 @@ def _actuated(d: Path, with_stop: bool) -> Path:
     return d / "t.sumocfg"
 
 
-def _plain(cfg: Path, until: float) -> dict:
-    p = subprocess.run([sys.executable, "-c", REFERENCE, str(cfg), str(until)], capture_output=True, text=True,
-                       timeout=300, check=True)
+def _plain(cfg: Path, until: float, tmp: Path) -> dict:
+    """The reference run, with the configuration's additional files plus the sumo peer's vTypes."""
+    import xml.etree.ElementTree as ET
+
+    from sumo_eacc.cosim.peers import make_peer
+    from sumo_eacc.scenario import load_scenario
+
+    el = ET.parse(cfg).getroot().find("input/additional-files")
+    adds = [str((cfg.parent / a).resolve()) for a in (el.get("value", "") if el is not None else "").split(",") if a]
+    vtypes = tmp / "peer_vtypes.add.xml"
+    vtypes.write_text(make_peer("sumo").sumo_additional(load_scenario(str(cfg))))
+    p = subprocess.run([sys.executable, "-c", REFERENCE, str(cfg), str(until), ",".join(adds + [str(vtypes)])],
+                       capture_output=True, text=True, timeout=300, check=True)
     return json.loads(p.stdout.strip().splitlines()[-1])
 
 
@@ -120,7 +133,7 @@ def _same(ref: dict, got: dict) -> None:
 
 def test_sumo_peer_equals_plain_sumo_on_city_grid(tmp_path):
     until = 600.0   # every bus of line L1 has arrived by ~391 s
-    ref = _plain(ROOT / "networks" / "city_grid" / "city_grid.sumocfg", until)
+    ref = _plain(ROOT / "networks" / "city_grid" / "city_grid.sumocfg", until, tmp_path)
     assert len(ref["arrival"]) == 3 and all(len(v) == 5 for v in ref["served"].values())
     _same(ref, _plugin("city_grid", until, tmp_path / "grid"))
 
@@ -129,7 +142,7 @@ def test_sumo_peer_equals_plain_sumo_on_city_grid(tmp_path):
 def test_sumo_peer_equals_plain_sumo_at_the_actuated_light(tmp_path, with_stop):
     until = 470.0
     cfg = _actuated(tmp_path, with_stop)
-    ref = _plain(cfg, until)
+    ref = _plain(cfg, until, tmp_path)
     assert len(ref["arrival"]) >= 10
     if with_stop:
         assert len(ref["served"]) == len(ref["buses"]) and all(v["S"] >= 19.8 for v in ref["stood"].values())

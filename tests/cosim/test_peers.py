@@ -93,3 +93,64 @@ def test_glosa_acts_and_acc_idm_change_the_bus(tmp_path):
     assert cmd[cmd.index("--device.glosa.range") + 1] == "300"
     assert summaries["idm"]["config"]["controller"]["name"] == "idm"
     assert any(a.endswith("peer_vtypes.add.xml") for a in ",".join(summaries["idm"]["config"]["sumo_command"]).split(","))
+
+
+def _profile(vt):
+    import numpy as np
+
+    v = np.array(vt.get("speedTable").split(), float)
+    a = np.array(vt.get("maxAccelProfile").split(), float)
+    return v, a
+
+
+def test_every_peer_drives_the_bus_within_its_engine(tmp_path):
+    """The vType copy of every peer limits SUMO's acceleration to what the engine can do: at any
+    speed, the profile SUMO interpolates there stays at or below the full-load acceleration over
+    the whole 0.2 s step it governs (SUMO applies it at the step's start speed, the accounting
+    charges the step at its end speed), and at or below the vType's accel; a vType's own profile
+    is kept."""
+    import numpy as np
+
+    from sumo_eacc.bus.model import load_bus_model
+
+    rou = tmp_path / "r.rou.xml"
+    rou.write_text('<routes><vType id="bus" vClass="bus" accel="1.0" length="12"/>'
+                   '<vType id="own" vClass="bus" speedTable="0 20" maxAccelProfile="0.5 0.5"/></routes>')
+    scen = SimpleNamespace(route_files=(rou,), additional_files=())
+    model = load_bus_model()
+    for name in ("sumo", "glosa", "acc", "idm"):
+        peer = peers.make_peer(name)
+        types = {vt.get("id"): vt for vt in ET.fromstring(peer.sumo_additional(scen)).iter("vType")}
+        bus = types[peer.type_id("bus")]
+        assert bus.get("length") == "12"
+        assert (bus.get("carFollowModel") is None) == (name in ("sumo", "glosa"))
+        knots, acc = _profile(bus)
+        v = np.arange(0.0, 20.0, 0.01)
+        a = np.interp(v, knots, acc)
+        assert a.max() <= 1.0 + 1e-12
+        end = v + a * 0.2
+        assert np.all(a <= np.minimum(model.full_load_accel_mps2(v), model.full_load_accel_mps2(end)) + 1e-9), name
+        assert a[v < 9.0].min() == 1.0            # the engine is stronger than accel="1.0" there
+        assert _profile(types[peer.type_id("own")])[1].tolist() == [0.5, 0.5]
+        dflt = types[peer.type_id("DEFAULT_BUSTYPE")]
+        assert _profile(dflt)[1].max() == pytest.approx(peers.SUMO_BUS_DEFAULT_ACCEL_MPS2)
+
+
+@pytest.mark.sumo
+def test_sumo_peer_asks_no_more_than_the_engine_has_on_a_flat_road(tmp_path):
+    """paper_corridor_spat, SUMO's driver: before its vType copy carried the engine's limit, 83 of
+    its 350 accelerating steps asked more traction than the engine has (1.0 m/s² at 11-13.9 m/s)
+    and were charged at the full-load limit. Now only uphill steps may (the profile is for a flat
+    road; SUMO's Krauss model ignores grades)."""
+    out = tmp_path / "peer"
+    r = cli("run", "paper_corridor_spat", "--controller", "sumo", "--until", "150", "--network", "off",
+            "--out", out, "--quiet")
+    assert r.returncode == 0, r.stderr[-2000:]
+    t = pd.read_parquet(out / "trace.parquet")
+    bus = t[t["role"] == "bus"]
+    assert bus["speed_mps"].max() > 13.5 and bus["accel_mps2"].max() > 0.9   # it still drives briskly
+    flat = bus[bus["grade_rad"].abs() < 1e-6]
+    assert int(flat["beyond_engine"].sum()) == 0
+    s = json.loads((out / "summary.json").read_text())
+    assert s["beyond_engine_steps"] == int(bus["beyond_engine"].sum())
+    assert s["buses"][0]["beyond_engine_steps"] == s["beyond_engine_steps"]
