@@ -25,6 +25,9 @@ def add_arguments(parser):
                         help="engine-stop policy of the fuel accounting, the same for every controller "
                              "(default off: an engine that is on idles while standing; see sumo-eacc run --help)")
     parser.add_argument("--until", default=None, metavar="S", help="simulation end time in s (default: scenario)")
+    parser.add_argument("--buses", default=None, metavar="all|line:ID[,ID]",
+                        help="the buses every controller drives (as sumo-eacc run --buses; default: the scenario's)")
+    parser.add_argument("--seed", default="42", metavar="S", help="SUMO random seed of every run (default 42)")
     parser.add_argument("--workers", default="2", metavar="K", help="runs in parallel (default 2)")
     parser.add_argument("--out", required=True, metavar="DIR", help="output folder")
 
@@ -38,6 +41,11 @@ def main(args) -> int:
     horizon = number("--horizon", args.horizon, int, lo=HORIZON_RANGE[0], hi=HORIZON_RANGE[1])
     until = number("--until", args.until, float, lo=0, hi=1e6, lo_open=True)
     workers = number("--workers", args.workers, int, lo=1, hi=64)
+    seed = number("--seed", args.seed, int, lo=0, hi=2**31 - 1)
+    if args.buses is not None:
+        from ..scenario import parse_buses
+
+        parse_buses(args.buses)   # the rule of run --buses
     if args.prediction is not None and args.prediction not in PREDICTIONS:
         raise InputError(f"unknown prediction {args.prediction!r}; choose from {', '.join(PREDICTIONS)}")
     check_solver(args.solver)
@@ -52,8 +60,12 @@ def main(args) -> int:
 
     res = run_compare(args.scenario, controllers, out, horizon=horizon, reference=ref, until_s=until,
                       solver=args.solver, prediction=args.prediction, workers=workers, log=console.info,
-                      start_stop=args.start_stop)
+                      start_stop=args.start_stop, buses=args.buses, seed=seed)
+    from ..studies.compare import network_markdown, schedule_markdown
+
     print(markdown_table(res["rows"]))
+    for line in network_markdown(res["rows"]) + schedule_markdown(res["rows"]):
+        print(line)
     for r in res["rows"]:
         if r.get("route_note"):
             print(f"WARNING {r['controller']}: {r['route_note']}: no savings computed from this run")

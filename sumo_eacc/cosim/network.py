@@ -17,7 +17,8 @@ finished / unfinished          of them, arrived before the end / still driving a
 fuel_hbefa_g, co2_g            sum of the emissions device's fuel / CO2 over all vehicles, finished or
                                not, up to the end (HBEFA4 of each vehicle's emission class; the
                                controlled buses with the HBEFA4 city-bus class the driver gives them)
-buses_fuel_hbefa_g             the part of the vehicles of vClass bus (controlled or not)
+buses_fuel_hbefa_g             the part of the vehicles of vClass bus (controlled or not);
+nonbus_fuel_hbefa_g            the rest (all other vehicles)
 nonbus_trips                   finished trips of the vehicles that are not of vClass bus
 nonbus_travel_time_s_mean      mean duration of those finished trips
 nonbus_time_loss_s_mean        mean SUMO ``timeLoss`` of those finished trips
@@ -46,6 +47,9 @@ import pandas as pd
 #: summary["network"] keys that compare and sweep tables show as ``network.<key>``
 NETWORK_KEYS = ("vehicles", "fuel_hbefa_g", "co2_g", "nonbus_trips", "nonbus_travel_time_s_mean",
                 "nonbus_time_loss_s_mean")
+#: the keys compare / sweep tables carry (``studies.network.network_columns``)
+TABLE_KEYS = NETWORK_KEYS + ("unfinished", "nonbus_unfinished", "nonbus_time_loss_s_total", "buses_fuel_hbefa_g",
+                             "nonbus_fuel_hbefa_g")
 #: the SUMO options the network totals need (value, why); the user's own choice wins
 NETWORK_SETTINGS = {"device.emissions.probability": (
     "1", "every vehicle carries the emissions device: HBEFA4 fuel and CO2 of all vehicles in tripinfo")}
@@ -114,6 +118,7 @@ def summarize_tripinfo(trips: pd.DataFrame, vclass_of_type: dict[str, str]) -> d
         "fuel_hbefa_g": total_g("fuel_abs"),
         "co2_g": total_g("CO2_abs"),
         "buses_fuel_hbefa_g": total_g("fuel_abs", bus),
+        "nonbus_fuel_hbefa_g": total_g("fuel_abs", ~bus),
         "bus_vehicles": int(bus.sum()),
         "nonbus_trips": int(len(nb_done)),
         "nonbus_travel_time_s_mean": mean("duration"),
@@ -145,8 +150,3 @@ def read_vtypes(sim) -> dict[str, tuple[str, str]]:
     T = sim.vehicletype
     return {t: (T.getVehicleClass(t), T.getEmissionClass(t)) for t in T.getIDList()}
 
-
-def columns(summary: dict) -> dict:
-    """The network keys of a run summary as table columns ``network.<key>`` (None without them)."""
-    net = summary.get("network") or {}
-    return {f"network.{k}": net.get(k) for k in NETWORK_KEYS}

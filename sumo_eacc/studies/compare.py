@@ -12,6 +12,11 @@ red-light violations, bus stops missed, emergency brakes, fallbacks, solve ms (m
 route covered (%), stalled time (s), savings % of the engine-model fuel per km against
 ``--reference`` (``studies.savings.fuel_savings_pct``: only between runs whose every bus completed
 its route; otherwise the cell says ``n/a (<reason>)`` and ``savings_note`` has the reason).
+
+Beside it (``studies.network``): the network totals of all vehicles per controller
+(``network.*``, SUMO's tripinfo: HBEFA4 fuel and CO2, non-bus trips, travel time, time loss) and,
+when the ``sumo`` peer is among the controllers, each bus's arrival delay at its stops against the
+``sumo`` peer's same bus (``schedule_delay_s_mean`` / ``_max``; per bus and stop in compare.json).
 """
 
 from __future__ import annotations
@@ -25,6 +30,7 @@ from ..errors import InputError
 from ..provenance import atomic_write, write_json
 from .registry import CONTROLLERS, PEERS  # the one registry of controller names (peers: SUMO drives)
 from .runs import Runner, RunSpec, execute_runs
+from .network import network_columns, schedule_columns, schedule_delays
 from .savings import decompose, fuel_savings_pct, incomplete_reason
 
 
@@ -96,6 +102,7 @@ def controller_row(name: str, summary: dict, trace=None) -> dict:
         "engine_off_traction_steps": summary.get("engine_off_traction_steps"),
         "engine_off_steps": summary.get("engine_off_steps"),
         "fuel_parts_g": summary.get("fuel_parts_g"),
+        **network_columns(summary),
     }
 
 
@@ -122,6 +129,68 @@ TABLE_COLUMNS = [
     ("solve_ms_p95", "solve p95 [ms]", 1),
     ("solve_ms_max", "solve max [ms]", 1),
 ]
+
+
+NETWORK_TABLE_COLUMNS = [
+    ("controller", "controller", None),
+    ("network.vehicles", "vehicles", None),
+    ("network.unfinished", "still driving at the end", None),
+    ("network.fuel_hbefa_g", "network fuel HBEFA4 [g]", 1),
+    ("network.co2_g", "network CO2 [g]", 1),
+    ("network.buses_fuel_hbefa_g", "of it buses [g]", 1),
+    ("network.nonbus_trips", "non-bus trips finished", None),
+    ("network.nonbus_unfinished", "non-bus unfinished", None),
+    ("network.nonbus_travel_time_s_mean", "non-bus travel time [s]", 1),
+    ("network.nonbus_time_loss_s_mean", "non-bus time loss [s]", 1),
+    ("network.nonbus_time_loss_s_total", "non-bus time loss, all [veh·s]", 1),
+]
+SCHEDULE_TABLE_COLUMNS = [("controller", "controller", None), ("schedule_stops_matched", "stops matched", None),
+                          ("schedule_delay_s_mean", "arrival delay mean [s]", 1),
+                          ("schedule_delay_s_max", "arrival delay max [s]", 1)]
+#: the peer the schedule delays are measured against
+SCHEDULE_PEER = "sumo"
+
+
+#: compare.csv: the bus table, the network totals and the schedule delays
+CSV_COLUMNS = TABLE_COLUMNS + NETWORK_TABLE_COLUMNS[1:] + SCHEDULE_TABLE_COLUMNS[1:]
+
+
+def add_schedule(rows: list[dict], summaries: dict[str, dict]) -> None:
+    """Each row's arrival delays at the stops against the ``sumo`` peer's same buses (None when
+    the peer is not among the controllers); the per-bus, per-stop detail in ``schedule``."""
+    peer = summaries.get(SCHEDULE_PEER)
+    for r in rows:
+        mine = summaries.get(r["controller"])
+        r.update(schedule_columns(peer, mine))
+        r["schedule"] = schedule_delays(peer, mine) if peer and mine else None
+
+
+def schedule_markdown(rows: list[dict]) -> list[str]:
+    """The schedule adherence section: per controller and per bus against the ``sumo`` peer."""
+    have = [r for r in rows if r.get("schedule") and r["controller"] != SCHEDULE_PEER]
+    if not have:
+        return []
+    L = [f"Schedule adherence: arrival at each stop served minus the `{SCHEDULE_PEER}` peer's same bus at the same "
+         "stop (s; positive = later; stops served in one run only are not compared):", "",
+         markdown_table(have, SCHEDULE_TABLE_COLUMNS), "",
+         "| controller | bus | stops matched | arrival delay mean [s] | max [s] | departure delay mean [s] |",
+         "|---|---|---:|---:|---:|---:|"]
+    for r in have:
+        for b in r["schedule"]["buses"]:
+            dep = [s["departure_delay_s"] for s in b["stops"] if s["departure_delay_s"] is not None]
+            L.append(f"| {r['controller']} | {b['vehicle_id']} | {b['stops_matched']} | {_num(b['delay_s_mean'])} | "
+                     f"{_num(b['delay_s_max'])} | {_num(sum(dep) / len(dep)) if dep else 'n/a'} |")
+    return L + [""]
+
+
+def network_markdown(rows: list[dict]) -> list[str]:
+    """The network totals of all vehicles per controller (SUMO's tripinfo, ``cosim.network``)."""
+    if not any(r.get("network.vehicles") is not None for r in rows):
+        return []
+    return ["Network, all vehicles (SUMO's tripinfo and HBEFA4 emissions device, the same for every controller; "
+            "travel time and time loss are means over the non-bus trips that finished before the end, the "
+            "unfinished ones are counted apart; see docs/outputs.md):", "",
+            markdown_table(rows, NETWORK_TABLE_COLUMNS), ""]
 
 
 def add_savings(rows: list[dict], reference: str) -> None:
@@ -228,7 +297,7 @@ def compare_plots(traces: dict[str, object], scenario, out_dir: Path, title: str
 def run_compare(scenario_arg: str, controllers: list[str], out_dir: Path, horizon: int | None = None,
                 reference: str | None = None, until_s: float | None = None, solver: str | None = None,
                 prediction: str | None = None, workers: int = 2, runner: Runner | None = None,
-                log=None, start_stop: str | None = None) -> dict:
+                log=None, start_stop: str | None = None, buses: str | None = None, seed: int = 42) -> dict:
     """Run (or reuse) every controller, write ``compare.md``, ``compare.csv``, ``compare.json``
     and the plots into ``out_dir``; returns the compare.json content."""
     from ..cosim.record import read_trace
@@ -244,9 +313,10 @@ def run_compare(scenario_arg: str, controllers: list[str], out_dir: Path, horizo
         mpc = c not in PEERS
         specs.append(RunSpec(name=c, scenario=str(scenario.source), controller=c, horizon=horizon if mpc else None,
                              prediction=prediction if mpc else None, solver=solver if mpc else None,
-                             until_s=until_s, start_stop=start_stop, purpose=f"{scenario.name} / {c}"))
+                             until_s=until_s, start_stop=start_stop, buses=buses, seed=seed,
+                             purpose=f"{scenario.name} / {c}"))
     outcomes = execute_runs(specs, out_dir / "runs", workers=workers, runner=runner, log=log)
-    rows, traces, failed = [], {}, []
+    rows, traces, failed, summaries = [], {}, [], {}
     for s in specs:
         o = outcomes.get(s.name)
         if o is None or o.status == "failed":
@@ -260,7 +330,9 @@ def run_compare(scenario_arg: str, controllers: list[str], out_dir: Path, horizo
         if tr is not None:
             traces[s.name] = tr
         rows.append(controller_row(s.name, o.summary, tr))
+        summaries[s.name] = o.summary
     add_savings(rows, reference)
+    add_schedule(rows, summaries)
     from .plots import data_note
 
     dnotes = sorted({n for o in outcomes.values() if o.summary for n in [data_note(o.summary)] if n})
@@ -268,11 +340,13 @@ def run_compare(scenario_arg: str, controllers: list[str], out_dir: Path, horizo
     files, notes = compare_plots(traces, scenario, out_dir, title) if traces else ([], [])
     md = [f"# {scenario.name}: {', '.join(controllers)}", "",
           f"Scenario `{scenario.source}`; until {until_s if until_s is not None else scenario.until_s:g} s; "
-          f"horizon {horizon or 'default (8)'}; savings relative to **{reference}** "
+          f"horizon {horizon or 'default (8)'}; seed {seed}; buses {buses or 'of the scenario'}; "
+          f"savings relative to **{reference}** "
           "(engine-model fuel per km; HBEFA4 = SUMO's own fuel model on the same trace), computed only "
           "between runs whose every bus completed its route.", "",
           markdown_table(rows), ""]
     md += decomposition_markdown(rows, reference)
+    md += network_markdown(rows) + schedule_markdown(rows)
     if dnotes:   # said where the numbers are, not only in notes.txt
         md[2:2] = [f"**Reference data missing — {'; '.join(dnotes)}.** Fuel and the lead's driving are not the "
                    "data folder's (set SUMO_EACC_DATA or provide ../shared/data).", ""]
@@ -291,9 +365,9 @@ def run_compare(scenario_arg: str, controllers: list[str], out_dir: Path, horizo
     md += [f"![{p.stem}]({p.name})" for p in files] + [""]
     md += [f"- note: {n}" for n in notes]
     atomic_write(out_dir / "compare.md", "\n".join(md) + "\n")
-    atomic_write(out_dir / "compare.csv", csv_text(rows))
+    atomic_write(out_dir / "compare.csv", csv_text(rows, CSV_COLUMNS))
     result = {"scenario": scenario.name, "controllers": controllers, "reference": reference,
-              "horizon": horizon, "until_s": until_s, "rows": rows, "failed": failed,
+              "horizon": horizon, "until_s": until_s, "seed": seed, "buses": buses, "rows": rows, "failed": failed,
               "runs": {s.name: str(outcomes[s.name].out_dir) for s in specs if s.name in outcomes},
               "figures": [p.name for p in files], "notes": notes}
     write_json(out_dir / "compare.json", result, default=str)

@@ -9,7 +9,12 @@
   the failed runs with their error;
 * ``report_savings.png`` — savings vs the reference controller: box + jittered points per
   controller/horizon, one panel per scenario (only when the study has a reference);
-* ``report_fuel_time.png`` — fuel vs trip time, one panel per scenario, colour = controller/horizon.
+* ``report_fuel_time.png`` — fuel vs trip time, one panel per scenario, colour = controller/horizon;
+* *Network effects* — the network totals of all vehicles (SUMO's tripinfo) per group and, against
+  the reference, the paired differences (one pair per seed and other setting) of the non-bus travel
+  time, time loss and the network fuel with a 95 % Student-t interval (``studies.network``): does
+  eco-driving the buses cost other traffic anything; *Schedule adherence* — arrival delays at the
+  stops against the ``sumo`` peer's same bus.
 
 Groups are ``controller`` plus ``N=<horizon>`` for MPC controllers (``N=default`` when the grid
 left the horizon to the scenario); every other grid column varies inside a group.
@@ -24,6 +29,7 @@ from pathlib import Path
 from .registry import MPC_CONTROLLERS, PEERS  # the one registry of controller names
 from ..errors import InputError
 from ..provenance import atomic_write
+from .network import DELTA_KEYS, t_interval, verdict
 from .sweep.results import read_results
 
 FIG_DPI = 130
@@ -346,6 +352,65 @@ def _solve_table(ok, groups) -> list[str]:
     return lines
 
 
+def _ci_cell(ci: dict, nd: int = 1) -> str:
+    if ci["mean"] is None:
+        return "–"
+    if ci["lo"] is None:
+        return f"{ci['mean']:+.{nd}f} (n={ci['n']})"
+    return f"{ci['mean']:+.{nd}f} [{ci['lo']:+.{nd}f}, {ci['hi']:+.{nd}f}] (n={ci['n']})"
+
+
+def _network_tables(ok, groups, reference) -> list[str]:
+    """Network totals per group; paired differences against the reference with a t-interval;
+    schedule delays against the sumo peer (``studies.network``)."""
+    if "network.vehicles" not in ok or ok["network.vehicles"].isna().all():
+        return []
+    num = lambda d, c: d[c].astype("float64") if c in d else None  # noqa: E731
+    rows, deltas, sched = [], [], []
+    for scen in dict.fromkeys(ok["scenario"]):
+        for g in groups:
+            d = ok[(ok["scenario"] == scen) & (ok["group"] == g)]
+            if d.empty:
+                continue
+            rows.append([_scen_label(scen), g, len(d)] + [_fmt(num(d, f"network.{k}").mean(), nd) for k, nd in (
+                ("vehicles", 1), ("unfinished", 1), ("fuel_hbefa_g", 1), ("nonbus_trips", 1), ("nonbus_unfinished", 1),
+                ("nonbus_travel_time_s_mean", 1), ("nonbus_time_loss_s_mean", 1), ("nonbus_time_loss_s_total", 0))])
+            if reference and (d["controller"] != reference).all():
+                cis = [t_interval(num(d, f"delta.network.{k}").tolist()) for k, _ in DELTA_KEYS]
+                if any(ci["n"] for ci in cis):
+                    deltas.append([_scen_label(scen), g] + [_ci_cell(ci) for ci in cis]
+                                  + [verdict(cis[0]), verdict(cis[1])])
+            if "schedule_delay_s_mean" in d and d["schedule_delay_s_mean"].notna().any() and (d["controller"] != "sumo").all():
+                ci = t_interval(num(d, "schedule_delay_s_mean").tolist())
+                sched.append([_scen_label(scen), g, ci["n"], _ci_cell(ci), _fmt(num(d, "schedule_delay_s_max").max()),
+                              _fmt(num(d, "schedule_stops_matched").sum(), 0)])
+    lines = ["## Network effects (all vehicles, SUMO's tripinfo)", "",
+             "Every vehicle's trip as SUMO reports it, the same for every controller: HBEFA4 fuel of the emissions "
+             "device (the controlled buses as SUMO sees them, without the engine model's engine-off accounting), "
+             "travel time and SUMO's time loss of the non-bus trips that finished before the end (means); the "
+             "unfinished ones are counted apart and their time loss up to the end is in the all-vehicles total "
+             "(docs/outputs.md). Means over the runs of a group.", "",
+             _md_table(["scenario", "controller", "runs", "vehicles", "still driving at end", "network fuel HBEFA4 [g]",
+                        "non-bus trips finished", "non-bus unfinished", "non-bus travel time [s]",
+                        "non-bus time loss [s]", "non-bus time loss, all [veh·s]"], rows), ""]
+    if deltas:
+        lines += [f"### Does eco-driving the buses cost other traffic anything? (against {reference}, paired)", "",
+                  f"Each run minus the {reference} run with the same seed and other settings; mean [95 % two-sided "
+                  "Student-t interval, mean ± t(0.975, n−1)·sd/√n] over the pairs. Positive = more than "
+                  f"{reference}. The means over finished trips compare different sets of vehicles when the "
+                  "runs finish different trips; the all-vehicles time loss does not.", "",
+                  _md_table(["scenario", "controller"] + [f"Δ {label}" for _, label in DELTA_KEYS]
+                            + ["non-bus travel time", "non-bus time loss"], deltas), ""]
+    if sched:
+        lines += ["## Schedule adherence (against the sumo peer's same bus)", "",
+                  "Arrival at each stop served minus the `sumo` run's same bus at the same stop, same seed and "
+                  "settings (positive = later); per run the mean over its matched stops, then mean [95 % "
+                  "Student-t interval] over the runs; max = the largest single delay.", "",
+                  _md_table(["scenario", "controller", "runs", "mean delay [s]", "max delay [s]", "stops matched"],
+                            sched), ""]
+    return lines
+
+
 def _problems(df, ok, reference) -> list[str]:
     """Runs without savings, failed and pending runs."""
     lines: list[str] = []
@@ -399,7 +464,7 @@ def build_report(out_dir) -> dict[str, Path]:
     if len(ok):
         groups = _order(ok["group"])
         lines += _fuel_tables(ok, groups) + _liveness_table(ok, groups) + _safety_table(ok, groups)
-        lines += _solve_table(ok, groups)
+        lines += _network_tables(ok, groups, reference) + _solve_table(ok, groups)
     lines += _problems(df, ok, reference)
     path = out_dir / "report.md"
     atomic_write(path, "\n".join(lines))

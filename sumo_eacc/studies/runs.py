@@ -41,11 +41,12 @@ class RunSpec:
     solver_time_limit_ms: float | None = None
     start_stop: str | None = None     # the fuel accounting's engine-stop policy (None: the default, off)
     spat: str | None = None           # hmpc only: "current" = the SPaT ablation
+    buses: str | None = None          # run --buses: "all" | "line:ID[,ID]" (None: the scenario's buses)
 
     def argv(self, out_dir: Path) -> list[str]:
         a = [sys.executable, "-m", "sumo_eacc", "run", self.scenario, "--controller", self.controller,
              "--out", str(out_dir), "--seed", str(self.seed)]
-        opts = [("--start-stop", self.start_stop), ("--until", self.until_s)]
+        opts = [("--start-stop", self.start_stop), ("--until", self.until_s), ("--buses", self.buses)]
         if self.controller not in PEERS:   # the MPC's options
             opts[:0] = [("--horizon", self.horizon), ("--prediction", self.prediction), ("--solver", self.solver),
                         ("--solver-time-limit-ms", self.solver_time_limit_ms), ("--spat", self.spat)]
@@ -57,7 +58,7 @@ class RunSpec:
     def key(self) -> dict:
         d = asdict(self)
         d.pop("purpose")
-        for k in ("solver_time_limit_ms", "start_stop", "spat"):  # keys of runs made before these fields
+        for k in ("solver_time_limit_ms", "start_stop", "spat", "buses"):  # keys of runs made before these fields
             if d[k] is None:
                 d.pop(k)
         from ..provenance import code_digest

@@ -146,10 +146,14 @@ def test_compare_short_run_sumo_and_baseline_then_reuse(tmp_path):
         assert r["route_completed"] is False and 0 < r["route_fraction"] < 0.1
     assert rows["baseline"]["solve_ms_median"] is not None and rows["sumo"]["solve_ms_median"] is None
     assert rows["baseline"]["rms_jerk_mps3"] is not None
+    # beside the bus figures: the network totals of all vehicles (SUMO's tripinfo), per controller
+    for r in rows.values():
+        assert r["network.vehicles"] > 0 and r["network.fuel_hbefa_g"] > r["network.buses_fuel_hbefa_g"] > 0
     for r in rows.values():
         assert r["collisions"] == 0 and r["fuel_g"] > 0 and r["fuel_hbefa_g"] > 0
     md = (out / "compare.md").read_text()
     assert "savings relative to **sumo**" in md and "![space_time](space_time.png)" in md
+    assert "Network, all vehicles" in md and "network.fuel_hbefa_g" in (out / "compare.csv").read_text()
     assert "n/a (sumo: bus did not complete its route" in md and "Runs that did not complete" in md
     assert "WARNING baseline: bus did not complete its route" in p.stdout
     mtimes = {c: (out / "runs" / c / "summary.json").stat().st_mtime_ns for c in ("sumo", "baseline")}

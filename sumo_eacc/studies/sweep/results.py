@@ -1,6 +1,10 @@
 """The results table of a study: one row per run (``RESULT_COLUMNS``) from its run folder,
 savings per km against the reference controller's run with the same other settings
-(``studies.savings``) and their decomposition; written as results.parquet + results.csv."""
+(``studies.savings``) and their decomposition, the network totals of all vehicles
+(``network.<key>``) with their paired differences against that reference run
+(``delta.network.<key>``, same seed and other settings), and the schedule delays against the
+``sumo`` peer's run with the same settings (``studies.network``); written as results.parquet +
+results.csv."""
 
 from __future__ import annotations
 
@@ -8,7 +12,9 @@ from pathlib import Path
 
 from ...errors import InputError, one_line
 from ...provenance import atomic_write
+from ..network import DELTA_KEYS, SCHEDULE_COLUMNS, network_columns, schedule_columns
 from ..savings import decompose, fuel_savings_pct, incomplete_reason
+from ...cosim.network import TABLE_KEYS
 from .state import read_json, run_state
 from .schema import RUN_KEYS, Study, StudyRun, reference_config, run_id
 
@@ -20,11 +26,16 @@ METRIC_COLUMNS = ("fuel_g", "fuel_l_per_100km", "distance_km", "trip_time_s", "s
                   "collisions", "red_light_violations", "bus_stops_missed", "min_gap_margin_m",
                   "emergency_brakes", "fallbacks", "solve_ms_median", "solve_ms_p95", "n_buses",
                   "sim_s", "wall_s", "route_fraction", "arrival_s", "stalled_s") + tuple(DECOMPOSITION_COLUMNS)
+#: network totals of all vehicles, their paired differences against the reference run, schedule delays
+NETWORK_COLUMNS = tuple(f"network.{k}" for k in TABLE_KEYS)
+DELTA_COLUMNS = tuple(f"delta.network.{k}" for k, _ in DELTA_KEYS)
+METRIC_COLUMNS += NETWORK_COLUMNS + DELTA_COLUMNS + SCHEDULE_COLUMNS
 #: liveness of a run (summary keys, docs/outputs.md) and why its savings are n/a
 LIVENESS_COLUMNS = ("route_completed", "route_note", "savings_note")
 RESULT_COLUMNS = ("run_id", "status") + RUN_KEYS + METRIC_COLUMNS + LIVENESS_COLUMNS + ("error",)
 INT_COLUMNS = ("horizon", "seed", "collisions", "red_light_violations", "bus_stops_missed",
-               "emergency_brakes", "fallbacks", "n_buses")
+               "emergency_brakes", "fallbacks", "n_buses", "network.vehicles", "network.nonbus_trips",
+               "network.unfinished", "network.nonbus_unfinished", "schedule_stops_matched")
 
 
 
@@ -52,6 +63,9 @@ def _row(spec: StudyRun, run_dir: Path) -> dict:
         row["data_note"] = data_note(s) or None   # without the data folder: what the run really used
         row["solve_ms_median"] = (s.get("solve_ms") or {}).get("median")
         row["solve_ms_p95"] = (s.get("solve_ms") or {}).get("p95")
+        row.update(network_columns(s))
+        row["_stops"] = {"buses": [{"vehicle_id": b.get("vehicle_id"), "stop_times": b.get("stop_times")}
+                                   for b in s.get("buses") or []]}   # for the schedule delays (not a column)
         row["sim_s"] = meta.get("sim_s")
         row["wall_s"] = meta.get("wall_s")
     elif state == "failed":
@@ -60,6 +74,28 @@ def _row(spec: StudyRun, run_dir: Path) -> dict:
         row["error"] = f.get("error") or "unknown error"
         row["wall_s"] = f.get("wall_s")
     return row
+
+
+def paired(by_id: dict, row: dict, controller: str) -> dict | None:
+    """The run of ``controller`` with the same other settings (seed included) as ``row``."""
+    return by_id.get(run_id(reference_config({k: row[k] for k in RUN_KEYS}, controller)))
+
+
+def add_network(rows: list[dict], reference: str | None, peer: str = "sumo") -> None:
+    """``delta.network.<key>`` = this run − the reference controller's run with the same settings
+    (both ok), and the schedule delays against the ``peer``'s run with the same settings."""
+    by_id = {r["run_id"]: r for r in rows}
+    for r in rows:
+        if r["status"] != "ok":
+            continue
+        ref = paired(by_id, r, reference) if reference else None
+        if ref is not None and ref["status"] == "ok":
+            for (k, _), col in zip(DELTA_KEYS, DELTA_COLUMNS):
+                a, b = r.get(f"network.{k}"), ref.get(f"network.{k}")
+                r[col] = a - b if a is not None and b is not None else None
+        sumo = paired(by_id, r, peer)
+        if sumo is not None and sumo["status"] == "ok":
+            r.update(schedule_columns(sumo.get("_stops"), r.get("_stops")))
 
 
 def add_savings(rows: list[dict], reference: str | None) -> None:
@@ -72,7 +108,7 @@ def add_savings(rows: list[dict], reference: str | None) -> None:
     for r in rows:
         if r["status"] != "ok":
             continue
-        ref = by_id.get(run_id(reference_config({k: r[k] for k in RUN_KEYS}, reference)))
+        ref = paired(by_id, r, reference)
         if ref is None or ref["status"] != "ok":
             r["savings_pct"] = None
             r["savings_note"] = f"the {reference} run with the same settings " + (
@@ -93,6 +129,7 @@ def collect_results(study: Study, out_dir: Path):
     runs = Path(out_dir) / "runs"
     rows = [_row(spec, runs / spec.run_id) for spec in study.runs]
     add_savings(rows, study.reference)
+    add_network(rows, study.reference)
     df = pd.DataFrame.from_records(rows, columns=list(RESULT_COLUMNS))
     for k in METRIC_COLUMNS + ("horizon", "solver_time_limit_ms", "until_s", "seed", "mass_kg",
                                "dwell_s", "offset_shift_s", "demand_scale"):
