@@ -23,6 +23,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import spat
+# Below STANDSTILL_MPS a predicted horizon step counts as standing (with start-stop: no rolling
+# or uphill resistance): the fuel accounting's own standstill speed, so a plan the model lets
+# stand engine-off is one the accounting counts as standing (a private 0.1 m/s let the bus crawl
+# engine-off up +2 % at 0.08 m/s, which the accounting saw as needing traction).
 from ..bus.fuel import STANDSTILL_MPS
 from . import solvers
 from .builder import (FAR_M, CUTS_PER_STEP, Instance, MPCProblem, Plan, ProblemShape, VehicleConstants,
@@ -35,10 +39,6 @@ log = logging.getLogger(__name__)
 
 #: Distance beyond which the stop-line pull ζ5 is scaled down as (STOP_PULL_M / s0)².
 STOP_PULL_M = 15.0
-#: Below this predicted speed a horizon step counts as standing (with start-stop: no rolling or
-#: uphill resistance); the fuel accounting's own standstill speed, so a plan the model lets stand
-#: engine-off is one the accounting counts as standing (0.1 m/s let the bus crawl engine-off
-#: up +2 % at 0.08 m/s, which the accounting saw as needing traction).
 #: Front of the bus this far before the end of a bus stop (it must halt inside the stop).
 BUS_STOP_END_MARGIN_M = 1.0
 #: Real-time mode only (``MPCSettings.realtime`` without ``solver_time_limit_ms``): the share of
