@@ -89,6 +89,8 @@ FIXED: dict[str, str] = {
 #: --sumo-output kind -> SUMO option
 OUTPUT_OPTIONS = {"fcd": "fcd-output", "emission": "emission-output", "tripinfo": "tripinfo-output"}
 OUTPUT_FORMATS = ("parquet", "csv", "xml")
+#: the hidden tripinfo file of the network totals in a run folder (read, then removed)
+NETWORK_FILE = ".network-tripinfo.parquet"
 _BOOL_VALUES = {"true", "false", "on", "off", "yes", "no", "1", "0", "x", "-"}
 
 
@@ -344,10 +346,17 @@ def _network_options(cmd: SumoCommand, user_names: set[str], out_dir: Path | Non
         cmd.notes.append("--tripinfo-output in --sumo-args: your tripinfo file wins, so this run has no network "
                          "totals (use --sumo-output tripinfo for both)")
     elif out_dir is not None:
-        cmd.network_file = Path(out_dir) / ".network-tripinfo.parquet"
+        cmd.network_file = Path(out_dir) / NETWORK_FILE
         cmd.network_hidden = True
         cmd.argv += ["--tripinfo-output", str(cmd.network_file), "--tripinfo-output.write-unfinished", "true"]
         cmd.settings["tripinfo-output"] = ("(for the network totals; not kept)", "sumo-eacc")
+
+
+def drop_network_file(out_dir: Path | None) -> None:
+    """Remove the hidden tripinfo of the network totals a run that failed or was interrupted
+    left in its folder (SUMO writes it while it runs; it is never a result)."""
+    if out_dir is not None and (Path(out_dir) / NETWORK_FILE).is_file():
+        (Path(out_dir) / NETWORK_FILE).unlink()
 
 
 def prepare_outputs(cmd: SumoCommand) -> None:

@@ -341,7 +341,13 @@ def run_one(request: RunRequest, before_start: Callable[[PreparedRun], None] | N
                       run_config=run_config(prep), bus_params=r.bus_params, fuel_accounting=prep.accounting,
                       begin_s=r.begin_s, sumo_args=r.sumo_args, sumo_outputs=r.sumo_outputs,
                       sumo_output_format=r.sumo_output_format, sumo_warnings=r.sumo_warnings, network=r.network)
-    sim = run_simulation(prep.scenario, prep.factory, opts)
+    try:
+        sim = run_simulation(prep.scenario, prep.factory, opts)
+    except BaseException:   # an interrupted or failed run leaves no half-written network tripinfo
+        from ..cosim.sumo_command import drop_network_file
+
+        drop_network_file(prep.out_dir)
+        raise
     drop_stale(prep.out_dir, sim.files)
     return RunResult(prep, sim)
 
