@@ -1,22 +1,30 @@
 #!/usr/bin/env python
-"""How the per-step cost grows with the number of controlled buses (city_grid, line L1).
+"""Fleets in real time: wall time per controlled bus-step at 1, 10, 30 concurrently controlled
+buses, on the real city (networks/berlin) and on city_grid, in process and with controller workers.
 
-    python tools/fleet_scaling.py [--controller baseline] [--sizes 1,3,10] [--until 150]
-                                  [--headway 12] [--out out/fleet_scaling]
+    python tools/fleet_scaling.py [--networks berlin,city_grid] [--sizes 1,10,30] [--workers 0,2]
+                                  [--controller hmpc] [--horizon 8] [--until 240] [--out out/fleet_scaling]
 
-For every fleet size n a variant of ``networks/city_grid`` is generated into ``OUT/scenarios/n<n>``
-(networks/ is not touched): the same network, lights, stops and background traffic, and n buses
-``bus0 … bus<n-1>`` of line L1 departing every ``--headway`` seconds, all controlled
-(``--buses all``). Each variant is run twice, each run in a fresh process through the sweep
-machinery (``sumo_eacc.studies.sweep.execute_run``), one run at a time so runs do not compete:
+For every network and fleet size n a SUMO input variant is generated into ``OUT/scenarios/``
+(networks/ is never touched): the same network, lights, stops and background traffic, with n
+buses that all depart in the first minute or two, every one controlled (``--buses all``):
 
-* with ``--controller`` (baseline or hmpc), and
-* with ``sumo`` (SUMO drives, the driver still observes and logs every bus) — the cost of SUMO,
-  observation and recording without any controller.
+* city_grid: n buses ``bus0 … bus<n-1>`` of line L1, one every ``--headway`` s (default 4);
+* berlin: the 12 line-directions' flows (24 buses over 1200 s in the shipped network) made to
+  emit n buses in all, bus i from flow i mod 12 (bus_100:0 first, then the longest routes),
+  flow j from ``2 j`` s on, one every ``--berlin-period`` s (default 20).
 
-Reported per size: loop wall time per simulation step, per bus-step (a bus-step = one
-controlled bus in one 0.2 s step; bus-steps / steps = mean active buses), the marginal
-controller cost per bus-step (controller run minus sumo run), and the median solve time.
+Each (network, n, workers) is one ``sumo-eacc run``-equivalent run (``studies.runner``, the
+deterministic default: no solver time limit) in its own process, one at a time. A step hook
+stamps the wall clock after every ``simulationStep``; the wall time of the step at time t
+(everything: observe, solve, supervise, apply, record, and SUMO's next step) is the difference of
+two stamps, and the trace says how many buses were controlled in it. Reported per run, over the
+steps in which exactly n buses were controlled (all departed, none arrived yet): the median
+wall time per step, per bus-step (= median step / n), the real-time factor (0.2 s / median
+step; >= 1 keeps up with real time) and the ratio to the in-process run; with the load average
+(``os.getloadavg``) before and after each run and the core count: the machine may be shared.
+The traces of the runs that differ only in ``--workers`` are compared (every column but the
+wall time ``solve_ms``): they must be identical. Results: ``OUT/fleet_scaling.json``.
 """
 
 from __future__ import annotations
@@ -24,24 +32,43 @@ from __future__ import annotations
 import argparse
 import copy
 import json
+import os
+import re
 import shutil
+import subprocess
 import sys
+import time
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
-from sumo_eacc.studies import sweep  # noqa: E402
+NETWORKS = ("berlin", "city_grid")
+STEP_S = 0.2
 
-SOURCE = REPO / "networks" / "city_grid"
+
+# ---- variants ---------------------------------------------------------------------------------
+def _rewrite_toml(folder: Path, name: str, ids: list[str], drop_expect: bool) -> None:
+    out, skip = [], False
+    for line in (folder / "scenario.toml").read_text().splitlines():
+        if line.startswith("["):
+            skip = drop_expect and line.strip() == "[expect]"
+        if skip:
+            continue
+        if line.startswith("ids = "):
+            line = "ids = [" + ", ".join(f'"{i}"' for i in ids) + "]"
+        elif line.startswith("name = "):
+            line = f'name = "{name}"'
+        out.append(line)
+    (folder / "scenario.toml").write_text("\n".join(out) + "\n")
 
 
-def make_variant(n: int, headway_s: float, folder: Path) -> Path:
+def city_grid_variant(n: int, headway_s: float, folder: Path) -> Path:
     """networks/city_grid with n buses of line L1 (bus0 at t=0, then every headway_s)."""
     if folder.exists():
         shutil.rmtree(folder)
-    shutil.copytree(SOURCE, folder)
+    shutil.copytree(REPO / "networks" / "city_grid", folder)
     rou = folder / "city_grid.rou.xml"
     tree = ET.parse(rou)
     root = tree.getroot()
@@ -57,85 +84,188 @@ def make_variant(n: int, headway_s: float, folder: Path) -> Path:
         root.insert(pos + i, v)
     ET.indent(tree)
     tree.write(rou, encoding="UTF-8", xml_declaration=True)
-    toml = folder / "scenario.toml"
-    lines = []
-    for line in toml.read_text().splitlines():
-        if line.startswith("ids = "):
-            line = "ids = [" + ", ".join(f'"bus{i}"' for i in range(n)) + "]"
-        elif line.startswith("name = "):
-            line = f'name = "city_grid_{n}buses"'
-        lines.append(line)
-    toml.write_text("\n".join(lines) + "\n")
+    _rewrite_toml(folder, f"city_grid_{n}buses", [f"bus{i}" for i in range(n)], drop_expect=False)
     return folder
 
 
-def measure(out: Path, scenario: Path, controller: str, until: float, horizon: int | None) -> dict:
-    cfg = sweep.canonical({"scenario": str(scenario), "controller": controller, "until_s": float(until),
-                           "buses": "all", "horizon": horizon})
-    rid = sweep.run_id(cfg)
-    res = sweep.execute_run({"run_id": rid, "config": cfg, "scenario_path": str(scenario),
-                             "out_dir": str(out), "study": "fleet_scaling", "timeout_s": None})
-    if res["status"] != "ok":
-        raise SystemExit(f"{controller} on {scenario.name} failed: {res.get('error')}")
-    run_dir = out / "runs" / rid
-    meta = json.loads((run_dir / "run.json").read_text())
+def berlin_variant(n: int, period_s: float, folder: Path) -> Path:
+    """networks/berlin with its bus flows emitting n buses in all from t=0 (module doc)."""
+    if folder.exists():
+        shutil.rmtree(folder)
+    shutil.copytree(REPO / "networks" / "berlin", folder)
+    rou = folder / "berlin_pt.rou.xml"
+    text = rou.read_text()
+    tree = ET.ElementTree(ET.fromstring(text))
+    root = tree.getroot()
+    routes = {r.get("id"): len(r.get("edges", "").split()) for r in root.iter("route")}
+    flows = [f for f in root.iter("flow")]
+    flows.sort(key=lambda f: (f.get("id") != "bus_100:0", -routes.get(f.get("route"), 0), f.get("id")))
+    counts = [len(range(j, n, len(flows))) for j in range(len(flows))]
+    for j, (f, c) in enumerate(zip(flows, counts)):
+        if c == 0:
+            root.remove(f)
+            continue
+        for k in ("end", "period", "number", "probability", "vehsPerHour"):
+            f.attrib.pop(k, None)
+        f.set("begin", f"{2 * j:g}")
+        f.set("number", str(c))
+        f.set("period", f"{period_s:g}")
+    head = text[:text.index("<routes")]   # the XML declaration and the provenance comment
+    rou.write_text(head + ET.tostring(root, encoding="unicode") + "\n")
+    _rewrite_toml(folder, f"berlin_{n}buses", [flows[0].get("id")], drop_expect=True)
+    return folder
+
+
+# ---- one measured run (in its own process) -------------------------------------------------------
+def measure_one(cfg: dict) -> dict:
+    """Run one variant with a step-stamping hook; the per-step wall times and bus counts."""
+    import numpy as np
     import pandas as pd
 
-    tr = pd.read_parquet(run_dir / "trace.parquet", columns=["role", "vehicle_id", "solve_ms"])
+    from sumo_eacc import provenance
+    from sumo_eacc.cosim.driver import run_simulation
+    from sumo_eacc.studies import runner
+
+    stamps: dict[float, float] = {}
+
+    def stamp(sim, t):
+        stamps[round(t, 3)] = time.perf_counter()
+
+    req = runner.RunRequest(scenario=cfg["scenario"], controller=cfg["controller"], horizon=cfg["horizon"],
+                            until_s=cfg["until_s"], buses="all", workers=cfg["workers"], out_dir=Path(cfg["out_dir"]),
+                            command="tools/fleet_scaling.py")
+    prep = runner.prepare(req)
+    load_before = os.getloadavg()
+    t0 = time.perf_counter()
+    res = run_simulation(prep.scenario, prep.factory, runner.run_options(prep, step_hooks=(stamp,)))
+    wall = time.perf_counter() - t0
+    load_after = os.getloadavg()
+    tr = res.trace
     bus = tr[tr["role"] == "bus"]
-    steps = int(meta["steps"])
-    loop_s = steps / meta["loop_steps_per_s"]
+    active = bus.groupby(bus["time_s"].round(3)).size()
+    times = sorted(stamps)
+    step_ms = {t: 1000.0 * (stamps[u] - stamps[t]) for t, u in zip(times, times[1:])}
+    n = int(cfg["n"])
+    full = [step_ms[t] for t, k in active.items() if k == n and t in step_ms]
     solve = bus["solve_ms"].dropna()
-    return {"controller": controller, "run_id": rid, "steps": steps, "bus_steps": len(bus),
-            "buses": int(bus["vehicle_id"].nunique()), "mean_active": len(bus) / steps,
-            "loop_s": loop_s, "loop_ms_per_step": 1000 * loop_s / steps,
-            "loop_ms_per_bus_step": 1000 * loop_s / max(len(bus), 1),
+    s = res.summary
+    fb = (s.get("fallbacks") or {}).get("total")
+    return {**{k: cfg[k] for k in ("network", "n", "workers", "controller", "horizon", "until_s")},
+            "steps": res.steps, "bus_steps": int(len(bus)), "max_active": int(active.max()) if len(active) else 0,
+            "full_steps": len(full),
+            "median_step_ms": float(np.median(full)) if full else None,
+            "mean_step_ms": float(np.mean(full)) if full else None,
+            "median_ms_per_bus_step": float(np.median(full)) / n if full else None,
+            "realtime_factor": 1000.0 * STEP_S / float(np.median(full)) if full else None,
+            "all_steps_ms_per_bus_step": float(sum(step_ms.values()) / max(len(bus), 1)),
             "solve_ms_median": float(solve.median()) if len(solve) else None,
-            "solve_ms_p95": float(solve.quantile(0.95)) if len(solve) else None,
-            "process_wall_s": meta["wall_s"]}
+            "run_wall_s": wall, "load_avg_before": [round(x, 2) for x in load_before],
+            "load_avg_after": [round(x, 2) for x in load_after],
+            "fallbacks": fb, "collisions": s.get("collisions"), "run_dir": cfg["out_dir"],
+            "machine": provenance.machine_info()}
+
+
+def traces_identical(a: Path, b: Path) -> bool:
+    import pandas as pd
+
+    ta, tb = pd.read_parquet(a / "trace.parquet"), pd.read_parquet(b / "trace.parquet")
+    cols = [c for c in ta.columns if c != "solve_ms"]
+    return list(ta.columns) == list(tb.columns) and ta[cols].equals(tb[cols])
+
+
+# ---- the table ----------------------------------------------------------------------------------
+def _fmt(v, nd=1):
+    return "n/a" if v is None else f"{v:.{nd}f}"
+
+
+def table(rows: list[dict]) -> str:
+    base = {(r["network"], r["n"]): r for r in rows if r["workers"] in (0, 1)}
+    lines = [f"{'network':<10} {'buses':>5} {'workers':>7} {'steps':>6} {'ms/step':>8} {'ms/bus-step':>11} "
+             f"{'RT factor':>9} {'vs w0':>6} {'solve med':>9} {'load 1min before/after':>23}"]
+    for r in rows:
+        b = base.get((r["network"], r["n"]))
+        ratio = (b["median_step_ms"] / r["median_step_ms"]
+                 if b is not None and b.get("median_step_ms") and r.get("median_step_ms") else None)
+        lines.append(f"{r['network']:<10} {r['n']:>5} {r['workers']:>7} {r['full_steps']:>6} "
+                     f"{_fmt(r['median_step_ms']):>8} {_fmt(r['median_ms_per_bus_step'], 2):>11} "
+                     f"{_fmt(r['realtime_factor'], 2):>9} {_fmt(ratio, 2):>6} {_fmt(r['solve_ms_median']):>9} "
+                     f"{r['load_avg_before'][0]:>11.2f}/{r['load_avg_after'][0]:<11.2f}")
+    return "\n".join(lines)
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--controller", default="baseline", choices=("baseline", "hmpc"))
-    ap.add_argument("--horizon", type=int, default=None, help="MPC horizon (default: the controller's)")
-    ap.add_argument("--sizes", default="1,3,10", help="fleet sizes (default 1,3,10)")
-    ap.add_argument("--until", type=float, default=150.0, help="simulated seconds per run (default 150)")
-    ap.add_argument("--headway", type=float, default=12.0, help="departure headway of the buses in s (default 12)")
+    ap.add_argument("--networks", default=",".join(NETWORKS), help="berlin and/or city_grid (default both)")
+    ap.add_argument("--sizes", default="1,10,30", help="concurrently controlled buses (default 1,10,30)")
+    ap.add_argument("--workers", default="0,2", help="worker counts to compare (default 0,2; 0 = in process)")
+    ap.add_argument("--controller", default="hmpc", choices=("hmpc", "baseline"))
+    ap.add_argument("--horizon", type=int, default=8, help="MPC horizon N (default 8)")
+    ap.add_argument("--until", type=float, default=240.0, help="simulated seconds per run (default 240)")
+    ap.add_argument("--headway", type=float, default=4.0, help="city_grid: departure headway in s (default 4)")
+    ap.add_argument("--berlin-period", type=float, default=20.0, help="berlin: period of each flow in s (default 20)")
     ap.add_argument("--out", default="out/fleet_scaling", help="output folder")
+    ap.add_argument("--one", default=None, help=argparse.SUPPRESS)   # a measured run (child process)
     args = ap.parse_args(argv)
-    sizes = [int(x) for x in args.sizes.split(",") if x.strip()]
-    if not sizes or min(sizes) < 1 or max(sizes) > 50:
-        ap.error("--sizes must be integers in [1, 50]")
-    if (max(sizes) - 1) * args.headway >= args.until:
-        print(f"note: the last bus departs at {(max(sizes) - 1) * args.headway:g} s >= --until; "
-              "not every bus will be active", file=sys.stderr)
+    if args.one is not None:
+        print(json.dumps(measure_one(json.loads(args.one))))
+        return 0
+    try:
+        nets = [x for x in args.networks.split(",") if x]
+        sizes = [int(x) for x in args.sizes.split(",") if x.strip()]
+        workers = [int(x) for x in args.workers.split(",") if x.strip()]
+    except ValueError:
+        ap.error("--sizes and --workers are comma-separated integers")
+    if any(x not in NETWORKS for x in nets) or not sizes or min(sizes) < 1 or max(sizes) > 60 \
+            or not workers or min(workers) < 0:
+        ap.error(f"--networks from {', '.join(NETWORKS)}; --sizes in [1, 60]; --workers >= 0")
     out = Path(args.out).resolve()
     out.mkdir(parents=True, exist_ok=True)
-    rows = []
-    for n in sizes:
-        scen = make_variant(n, args.headway, out / "scenarios" / f"n{n}")
-        ref = measure(out, scen, "sumo", args.until, None)
-        ctl = measure(out, scen, args.controller, args.until, args.horizon)
-        marginal = (ctl["loop_s"] - ref["loop_s"]) * 1000 / max(ctl["bus_steps"], 1)
-        rows.append({"n_buses": n, **{f"{k}": v for k, v in ctl.items()},
-                     "sumo_loop_ms_per_step": ref["loop_ms_per_step"],
-                     "controller_ms_per_bus_step": marginal})
-        print(f"n={n}: {ctl['buses']} buses, mean active {ctl['mean_active']:.2f}; "
-              f"{args.controller} {ctl['loop_ms_per_step']:.1f} ms/step = {ctl['loop_ms_per_bus_step']:.1f} ms per "
-              f"bus-step; sumo-only {ref['loop_ms_per_step']:.1f} ms/step; controller {marginal:.1f} ms per bus-step; "
-              f"solve median {ctl['solve_ms_median']:.1f} ms", file=sys.stderr)
-    hdr = (f"{'buses':>5} {'active':>6} {'ms/step':>8} {'ms/bus-step':>11} {'sumo ms/step':>12} "
-           f"{'ctrl ms/bus-step':>16} {'solve med':>9} {'solve p95':>9}")
-    print(f"fleet scaling, city_grid line L1, {args.controller}, {args.until:g} s simulated, headway {args.headway:g} s")
-    print(hdr)
-    for r in rows:
-        print(f"{r['n_buses']:>5} {r['mean_active']:>6.2f} {r['loop_ms_per_step']:>8.1f} {r['loop_ms_per_bus_step']:>11.1f} "
-              f"{r['sumo_loop_ms_per_step']:>12.1f} {r['controller_ms_per_bus_step']:>16.1f} "
-              f"{r['solve_ms_median']:>9.1f} {r['solve_ms_p95']:>9.1f}")
-    (out / "fleet_scaling.json").write_text(json.dumps({"args": vars(args), "rows": rows}, indent=2) + "\n")
+    rows, identical = [], []
+    for net in nets:
+        for n in sizes:
+            folder = out / "scenarios" / f"{net}_n{n}"
+            scen = (berlin_variant(n, args.berlin_period, folder) if net == "berlin"
+                    else city_grid_variant(n, args.headway, folder))
+            dirs = {}
+            for k in workers:
+                run_dir = out / "runs" / f"{net}_n{n}_w{k}"
+                cfg = {"network": net, "n": n, "workers": k, "controller": args.controller, "horizon": args.horizon,
+                       "until_s": args.until, "scenario": str(scen), "out_dir": str(run_dir)}
+                proc = subprocess.run([sys.executable, __file__, "--one", json.dumps(cfg)], cwd=REPO,
+                                      capture_output=True, text=True)
+                if proc.returncode != 0:
+                    err = (proc.stderr.strip().splitlines() or ["?"])[-1]
+                    raise SystemExit(f"{net} n={n} workers={k} failed: {err}")
+                row = json.loads(proc.stdout.strip().splitlines()[-1])
+                rows.append(row)
+                dirs[k] = run_dir
+                print(f"{net} n={n} workers={k}: {row['full_steps']} steps with {n} buses, median "
+                      f"{_fmt(row['median_step_ms'])} ms/step = {_fmt(row['median_ms_per_bus_step'], 2)} ms per "
+                      f"bus-step, RT factor {_fmt(row['realtime_factor'], 2)} (max active {row['max_active']}; "
+                      f"load {row['load_avg_before'][0]:.2f} -> {row['load_avg_after'][0]:.2f})",
+                      file=sys.stderr, flush=True)
+            ks = sorted(dirs)
+            for k in ks[1:]:
+                same = traces_identical(dirs[ks[0]], dirs[k])
+                identical.append({"network": net, "n": n, "workers": [ks[0], k], "trace_identical": same})
+                if not same:
+                    print(f"WARNING: {net} n={n}: the trace with --workers {k} differs from --workers {ks[0]}",
+                          file=sys.stderr)
+    from sumo_eacc import provenance
+
+    doc = {"args": {k: v for k, v in vars(args).items() if k != "one"}, "rows": rows, "identical": identical,
+           "machine": provenance.machine_info(), "versions": provenance.versions(with_solvers=False),
+           "definition": "median wall time of the steps with exactly n controlled buses (observe, solve, "
+                         "supervise, apply, record, SUMO step); per bus-step = / n; RT factor = 200 ms / median step"}
+    provenance.write_json(out / "fleet_scaling.json", doc)
+    print(f"fleet scaling: {args.controller} N={args.horizon}, {args.until:g} s simulated per run, "
+          f"{os.cpu_count()} logical CPUs, load average now {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
+    print(table(rows))
+    for d in identical:
+        print(f"{d['network']} n={d['n']}: trace workers {d['workers'][0]} vs {d['workers'][1]} "
+              f"{'identical' if d['trace_identical'] else 'DIFFERENT'} (all columns but solve_ms)")
     print(f"results: {out / 'fleet_scaling.json'}")
-    return 0
+    return 0 if all(d["trace_identical"] for d in identical) else 1
 
 
 if __name__ == "__main__":

@@ -26,6 +26,10 @@ def add_arguments(parser):
     parser.add_argument("--realtime", action="store_true",
                         help="real-time mode: each step's solve gets 0.85 x the control step (results then depend "
                              "on the machine and its load; default: deterministic)")
+    parser.add_argument("--workers", default="0", metavar="K",
+                        help="solve the controllers in K worker processes while SUMO steps in this one (each bus "
+                             "pinned to one worker; same numbers for any K, only faster on several cores; "
+                             "default 0: in this process)")
     parser.add_argument("--start-stop", default=None, metavar="off|on",
                         help="engine-stop policy for every vehicle's fuel (and the HMPC's model): 'off' = an engine "
                              "that is on idles while standing, restarts are free (paper-literal, default); 'on' = every "
@@ -86,7 +90,7 @@ def request(args):
         begin_s=args.begin, sumo_args=tuple(split_sumo_args(args.sumo_args, getattr(args, "sumo_trailing", ()))),
         sumo_outputs=args.sumo_output, sumo_output_format=args.sumo_output_format, gui=args.gui,
         start_stop=args.start_stop, fuel_cutoff=args.fuel_cutoff, restart_fuel_g=args.restart_fuel_g,
-        spat=args.spat, mass_kg=args.mass_kg, out_dir=args.out, progress=not args.quiet,
+        spat=args.spat, mass_kg=args.mass_kg, out_dir=args.out, progress=not args.quiet, workers=args.workers,
         sumo_warnings=getattr(args, "verbose", 0) > 0, network=args.network, command=command)
 
 

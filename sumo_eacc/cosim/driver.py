@@ -14,6 +14,12 @@ until it returns False, ``close()``, ``finish()`` (trace, summary, files).
   ``solver``), ``solver`` (name used).
 * The step length is 0.2 s (``RunOptions.step_length_s``); a controller with a larger ``dt_s``
   (integer multiple) is called every k steps and its command is held.
+* ``RunOptions.workers`` K >= 2: the controllers are built and solved in K worker processes
+  (``cosim.pool``; the factory must pickle), each bus pinned to one worker by departure order,
+  while libsumo, the observers, the supervisor, the monitors and the records stay here. Each step
+  observes every bus first, then gets the due commands (in process, or one round trip per
+  worker), then supervises, applies and records bus by bus; so the numbers do not depend on K
+  (only ``solve_ms``, a wall time, does). 0 or 1: every controller in this process (default).
 
 The parts: ``supervisor`` (the safety clamp applied to every command before setSpeed, the junction
 yield rule), ``fleet`` (per-bus state, the controller call that never crashes the run, holding
@@ -57,7 +63,6 @@ from __future__ import annotations
 
 import logging
 import time
-import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
@@ -68,10 +73,12 @@ from ..errors import InputError
 from ..scenario import Scenario, load_profile, validate_in_sim
 from . import network, record
 from .accounting import fuel_columns
-from .fleet import DEFAULT_D_MIN_M, DEFAULT_H_S_S, HBEFA4_BUS, BusState, drop_stop, route_extent
+from .fleet import (DEFAULT_D_MIN_M, DEFAULT_H_S_S, HBEFA4_BUS, BusState, ControllerFailure, call_controller,
+                    drop_stop, route_extent)
 from .lead import LeadReplay
 from .monitors import BusMonitor, SimEvents
 from .observe import NetworkCache, Observer, ObserverConfig, make_spat
+from .pool import ControllerPool, WorkerError
 from .supervisor import (CONTROLLED_SPEED_MODE, YIELD_SPEED_MODE, Supervisor, leader_decel_fn,
                          must_yield)
 from .tls_watch import TlsWatch
@@ -114,6 +121,7 @@ class RunOptions:
     # callables ``hook(sim, t)`` run every step right after ``simulationStep`` and before anything
     # is read (fault injection in tests: remove / move / add vehicles, change light programs)
     step_hooks: tuple = ()
+    workers: int = 0                      # >= 2: controllers in that many worker processes (cosim.pool)
 
 
 @dataclass
@@ -173,6 +181,8 @@ class CoSimulation:
             raise InputError(f"--until must be positive, got {self.until}")
         self.notes: list[str] = list(scenario.notes)
         self.speed_mode = opt.speed_mode if opt.speed_mode is not None else CONTROLLED_SPEED_MODE
+        if isinstance(opt.workers, bool) or not isinstance(opt.workers, int) or opt.workers < 0:
+            raise InputError(f"--workers must be an integer >= 0, got {opt.workers!r}")
         # a probe controller tells us the peer type / extra SUMO args before SUMO starts
         self.probe = controller_factory(scenario.bus_ids[0] if scenario.bus_ids else "")
         self.probe_used = False
@@ -188,6 +198,12 @@ class CoSimulation:
         self.notes += self.scmd.notes
         self.lead_profile = load_profile(scenario.lead_profile) if scenario.lead_profile else None
         self.sim = None
+        self.pool: ControllerPool | None = None
+        self.pool_warnings = 0
+        self.use_pool = opt.workers >= 2 and not getattr(self.probe, "passive", False)
+        if opt.workers >= 2 and not self.use_pool:
+            self.notes.append(f"--workers {opt.workers}: SUMO drives the buses (no controller to solve); "
+                              "everything ran in the main process")
 
     # ---- start / close / finish -----------------------------------------------------------------
     def start(self) -> None:
@@ -201,6 +217,8 @@ class CoSimulation:
         else:
             import libsumo as sim
         self.sumo_cmd = [_sumo_binary(opt.gui)] + self.scmd.argv
+        if self.use_pool:   # started first: the workers import while SUMO loads the network
+            self.pool = ControllerPool(self.controller_factory, opt.workers)
         sumo_command.prepare_outputs(self.scmd)
         try:
             sim.start(self.sumo_cmd)
@@ -243,12 +261,21 @@ class CoSimulation:
             while self.step():
                 pass
             self._check_departed()
+        except WorkerError:
+            self.close()
+            self.scmd.discard_outputs()   # nothing half-written
+            raise
         finally:
             self.close()
         return self.finish()
 
     def close(self) -> None:
-        """Stop SUMO (and the warning counter, the progress bar); safe to call twice."""
+        """Stop SUMO (and the controller workers, the warning counter, the progress bar); safe to
+        call twice."""
+        if self.pool is not None:
+            self.pool.close()
+            self.pool_warnings = self.pool.warnings
+            self.pool = None
         if self.sim is None:
             return
         if getattr(self, "solver_warnings", None) is not None:
@@ -280,8 +307,8 @@ class CoSimulation:
         trace = self.rec.frame()
         trace, density, ref_map = fuel_columns(trace, notes, opt.bus_params, opt.fuel_accounting, self.dt)
         config = self._config(density, ref_map)
-        if self.solver_warnings.count:
-            notes.append(f"CVXPY warned 'Solution may be inaccurate' {self.solver_warnings.count} times "
+        if config["solver_inaccurate_warnings"]:
+            notes.append(f"CVXPY warned 'Solution may be inaccurate' {config['solver_inaccurate_warnings']} times "
                          "(summary key solver_inaccurate_warnings); every solution used passed the constraint check")
         summary = record.summarize(trace, config)
         summary["network"] = None   # network totals of all vehicles: from SUMO's tripinfo (cosim.network)
@@ -323,7 +350,8 @@ class CoSimulation:
             "engine_reference_map": ref_map,
             "fuel_accounting": _accounting_config(opt),
             "solver": self.ctrl_cfg.get("solver"),
-            "solver_inaccurate_warnings": self.solver_warnings.count,
+            "solver_inaccurate_warnings": self.solver_warnings.count + self.pool_warnings,
+            "workers": int(opt.workers),
             **opt.run_config,
         }
 
@@ -340,10 +368,16 @@ class CoSimulation:
             lead.step(self.sim, now, self.dt, self.notes)
             if self.opt.record_lead:
                 self.rec.add(lead.row(self.sim, now, self.cache))
-        # controlled buses: observe, decide, supervise, apply, monitor, record
+        # controlled buses: observe all, decide (here or in the workers), then supervise, apply,
+        # monitor, record bus by bus
+        seen = []
         for b in self.buses.values():
             if not b.in_teleport:
-                self._control(b, now, ev)
+                obs, st = b.observer.observe(now)
+                b.route_index = max(b.route_index, int(st.route_index))
+                seen.append((b, obs, st))
+        for (b, obs, st), cmd in zip(seen, self._decide(seen, now)):
+            self._control(b, obs, st, cmd, now, ev)
         self.t_loop += time.perf_counter() - t0
         if self.pbar is not None and self.steps % PROGRESS_EVERY_STEPS == 0:
             self.pbar.update_to(min(int(now), int(self.until)))
@@ -422,6 +456,8 @@ class CoSimulation:
                 rec.mark_last(vid, "ev_arrived", 1)
             self.done.add(vid)
             del self.buses[vid]
+            if self.pool is not None:
+                self.pool.drop(vid)
 
     # ---- buses ------------------------------------------------------------------------------------
     def _is_bus(self, vid: str) -> bool:
@@ -443,12 +479,16 @@ class CoSimulation:
         if not self.validated:
             validate_in_sim(scenario, sim, vid)
             self.validated = True
-        if not self.probe_used and (not scenario.bus_ids or self.claimed.get(scenario.bus_ids[0]) == vid):
+        if self.pool is not None:   # built in its worker; the probe answers what the driver asks here
+            ctrl = self.probe
+            self.pool.add(vid)
+        elif not self.probe_used and (not scenario.bus_ids or self.claimed.get(scenario.bus_ids[0]) == vid):
             ctrl = self.probe
             self.probe_used = True
         else:
             ctrl = self.controller_factory(vid)
-        ctrl.reset()
+        if self.pool is None:
+            ctrl.reset()
         if hasattr(ctrl, "on_depart"):   # e.g. a peer that switches the bus to another vType
             note = ctrl.on_depart(sim, vid)
             if note:
@@ -472,7 +512,8 @@ class CoSimulation:
             V.setSpeedMode(vid, self.speed_mode)
         decel_e = float(V.getEmergencyDecel(vid))
         route_length_m, stops_planned = route_extent(sim, vid)
-        self.buses[vid] = BusState(vid, ctrl, obs, BusMonitor(vid), Supervisor(decel_e, self.leader_decel),
+        self.buses[vid] = BusState(vid, None if self.pool is not None else ctrl, obs, BusMonitor(vid),
+                                   Supervisor(decel_e, self.leader_decel),
                                    passive, every, d_min, h_s, decel_e, route_len=len(V.getRoute(vid)),
                                    route_length_m=route_length_m, stops_planned=stops_planned)
         if not self.ctrl_cfg:
@@ -480,19 +521,27 @@ class CoSimulation:
                                  passive=passive, solver=getattr(ctrl, "solver", None),
                                  settings=(settings.to_dict() if hasattr(settings, "to_dict") else None))
 
-    def _controller_error(self, vid: str, now: float, exc: Exception) -> None:
+    def _controller_error(self, vid: str, now: float, failure: ControllerFailure) -> None:
         self.ctrl_errors += 1
         if self.ctrl_errors <= NOTED_ERRORS:
-            self.notes.append(f"controller error at t={now:.1f} s for {vid}: {exc!r}\n"
-                              + traceback.format_exc(limit=6))
-        log.warning("controller error at t=%.1f for %s: %r", now, vid, exc)
+            self.notes.append(f"controller error at t={now:.1f} s for {vid}: {failure.error}\n{failure.detail}")
+        log.warning("controller error at t=%.1f for %s: %s", now, vid, failure.error)
 
-    def _control(self, b: BusState, now: float, ev: SimEvents) -> None:
-        """One bus, one step: observe, decide, supervise, monitor, apply, record."""
+    def _decide(self, seen: list, now: float) -> list:
+        """The command of every observed bus: the due ones from their controllers (in this
+        process, or one round trip per worker), the others held (``BusState.due``/``take``)."""
+        due = [(b.vid, obs) for b, obs, _ in seen if b.due()]
+        if self.pool is not None:
+            results = self.pool.solve(due)
+        else:
+            results = {vid: call_controller(self.buses[vid].controller, obs) for vid, obs in due}
+        return [b.take(results.get(b.vid), obs, self.dt,
+                       lambda failure, vid=b.vid: self._controller_error(vid, now, failure))
+                for b, obs, _ in seen]
+
+    def _control(self, b: BusState, obs, st, cmd, now: float, ev: SimEvents) -> None:
+        """One bus, one step after its observation and command: supervise, monitor, apply, record."""
         sim, vid, dt = self.sim, b.vid, self.dt
-        obs, st = b.observer.observe(now)
-        b.route_index = max(b.route_index, int(st.route_index))
-        cmd = b.decide(obs, dt, lambda exc: self._controller_error(vid, now, exc))
         applied = float("nan")
         reason = ""
         mode = cmd.mode

@@ -1,18 +1,21 @@
 """The controlled buses of a co-simulation: per-bus state and the per-bus steps the driver takes.
 
 ``BusState`` holds one bus's controller, observer, monitor and supervisor and the liveness
-facts read when it departs (``route_extent``). ``BusState.decide`` calls the controller (every
-``every`` steps; its command is held in between) and never lets an exception crash the run: the
-error goes to the run notes, the safe stopping law (``safe_stop``) is applied and the step is
-recorded as ``fallback_level`` 3, ``solver_status`` ``error``. ``BusState.hold_at_stop`` holds
-a bus SUMO has registered at its stop (speed 0, mode ``dwell``) and resumes one SUMO does not
-release within ``RESUME_AFTER_S`` after the dwell (e.g. triggered). ``drop_stop`` removes a stop
-the monitor declared missed from SUMO's plan.
+facts read when it departs (``route_extent``). The controller is called every ``every`` steps
+(``BusState.due``; its command is held in between) through ``call_controller``, the same
+function in this process and in a worker of ``cosim.pool``; it never lets an exception crash
+the run: it returns a ``ControllerFailure``, and ``BusState.take`` puts the error into the run
+notes, applies the safe stopping law (``safe_stop``) and the step is recorded as
+``fallback_level`` 3, ``solver_status`` ``error``. ``BusState.hold_at_stop`` holds a bus SUMO
+has registered at its stop (speed 0, mode ``dwell``) and resumes one SUMO does not release
+within ``RESUME_AFTER_S`` after the dwell (e.g. triggered). ``drop_stop`` removes a stop the
+monitor declared missed from SUMO's plan.
 """
 
 from __future__ import annotations
 
 import math
+import traceback
 from dataclasses import dataclass
 from typing import Any, Callable
 
@@ -40,6 +43,31 @@ def safe_stop(obs, dt: float, status: str = "error") -> Command:
                    solve_ms=float("nan"), status=status, fallback_level=3)
 
 
+@dataclass(frozen=True)
+class ControllerFailure:
+    """A controller call that raised or returned no usable command: ``error`` is the exception's
+    repr, ``detail`` its traceback (6 frames), both plain text (they cross process boundaries)."""
+
+    error: str
+    detail: str
+
+
+#: frames of a controller error's traceback kept in the run notes
+TRACEBACK_LIMIT = 6
+
+
+def call_controller(controller, obs) -> "Command | ControllerFailure":
+    """``controller.step(obs)``, checked: a ``Command`` with a finite speed, else a
+    ``ControllerFailure`` (never raises for the controller's own errors)."""
+    try:
+        cmd = controller.step(obs)
+        if not isinstance(cmd, Command) or not math.isfinite(float(cmd.speed_mps)):
+            raise TypeError(f"controller returned {cmd!r}")
+        return cmd
+    except Exception as exc:  # noqa: BLE001 - never crash the run
+        return ControllerFailure(repr(exc), traceback.format_exc(limit=TRACEBACK_LIMIT))
+
+
 @dataclass
 class BusState:
     vid: str
@@ -63,16 +91,19 @@ class BusState:
     stops_planned: int = 0        # stops in the plan at departure
     in_teleport: bool = False     # off the network in a SUMO teleport (kept; recorded again when back)
 
-    def decide(self, obs, dt: float, on_error: Callable[[Exception], None]) -> Command:
-        """The command for this step: the controller's (every ``every`` steps), else the held one."""
+    def due(self) -> bool:
+        """Whether the controller is called this step (else the held command is used)."""
+        return self.last_cmd is None or self.steps % self.every == 0
+
+    def take(self, result, obs, dt: float, on_error: Callable[["ControllerFailure"], None]) -> Command:
+        """The command of this step from ``result``: what ``call_controller`` returned when the bus
+        was ``due`` (a ``ControllerFailure`` is noted and gives the safe stop), else None (held)."""
         cmd = self.last_cmd
-        if cmd is None or self.steps % self.every == 0:
-            try:
-                cmd = self.controller.step(obs)
-                if not isinstance(cmd, Command) or not math.isfinite(float(cmd.speed_mps)):
-                    raise TypeError(f"controller returned {cmd!r}")
-            except Exception as exc:  # noqa: BLE001 - never crash the run
-                on_error(exc)
+        if result is not None:
+            if isinstance(result, Command):
+                cmd = result
+            else:
+                on_error(result)
                 cmd = safe_stop(obs, dt)
         self.steps += 1
         self.last_cmd = cmd

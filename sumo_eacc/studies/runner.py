@@ -34,6 +34,8 @@ from . import registry
 TRACE_FORMATS = ("parquet", "csv")
 #: ``--spat`` values (``MPCSettings.spat``)
 SPAT_CHOICES = ("full", "current")
+#: the most controller worker processes a run may start (``--workers``)
+MAX_WORKERS = 64
 #: files of a run folder that belong to one run (removed when a rerun did not write them again)
 RUN_FILES = ("notes.txt",) + tuple(f"{k}.{x}" for k in ("fcd", "emission", "tripinfo") for x in ("parquet", "csv", "xml"))
 
@@ -119,6 +121,9 @@ class RunRequest:
     sumo_warnings: bool = False
     #: network totals of all vehicles from SUMO's tripinfo (``cosim.network``): True/"on" or False/"off"
     network: bool | str = True
+    #: controllers solved in this many worker processes (``cosim.pool``; 0 or 1: in this process);
+    #: never changes a number, only the wall time
+    workers: int = 0
     command: str = "sumo-eacc run"         # recorded in summary.json config.command
     run_config: Mapping[str, Any] = field(default_factory=dict)   # more keys for summary.json config
     # derived in __post_init__
@@ -148,6 +153,7 @@ class RunRequest:
                                             hi=600_000, lo_open=True))
         set_("until_s", number("--until", self.until_s, float, lo=0, hi=1e6, lo_open=True))
         set_("seed", number("--seed", 42 if self.seed is None else self.seed, int, lo=0, hi=2**31 - 1))
+        set_("workers", number("--workers", 0 if self.workers is None else self.workers, int, lo=0, hi=MAX_WORKERS))
         if self.trace_format not in TRACE_FORMATS:
             raise InputError(f"unknown trace format {self.trace_format!r}; choose parquet or csv")
         from ..scenario import parse_buses
@@ -160,7 +166,7 @@ class RunRequest:
         if registry.is_peer(ctrl):
             for name, val in (("--horizon", self.horizon), ("--prediction", self.prediction),
                               ("--solver", self.solver), ("--solver-time-limit-ms", self.solver_time_limit_ms),
-                              ("--realtime", self.realtime or None)):
+                              ("--realtime", self.realtime or None), ("--workers", self.workers or None)):
                 if val is not None:
                     raise InputError(f"{name} has no meaning for the '{ctrl}' peer (SUMO drives the bus)")
         acc = fuel_accounting(self.start_stop, self.fuel_cutoff, self.restart_fuel_g)
@@ -266,8 +272,6 @@ def controller_factory(request: RunRequest, overrides: Mapping, bus_params=None)
 
         make_peer(ctrl, bus_params=bus_params)
         return (lambda vid: make_peer(ctrl, bus_params=bus_params)), None
-    from ..bus.model import load_bus_model
-    from ..mpc.controller import MPCController
     from ..mpc.settings import MPCSettings
 
     kw = {**overrides, "formulation": ctrl}
@@ -278,12 +282,36 @@ def controller_factory(request: RunRequest, overrides: Mapping, bus_params=None)
     if request.realtime:
         kw["realtime"] = True
     settings = MPCSettings().replace(**kw)
-    model = load_bus_model(bus_params)
-    first = [MPCController(settings, bus_model=model)]
+    return MPCFactory(settings, bus_params), settings
 
-    def factory(vid):
-        return first.pop() if first else MPCController(settings, bus_model=model)
-    return factory, settings
+
+class MPCFactory:
+    """``vehicle_id -> MPCController`` of one run's settings. The first controller is built when
+    the factory is made (a bad solver is an input error before SUMO starts) and handed out first.
+    Picklable (settings and bus parameters only), so ``--workers`` builds the controllers in
+    its worker processes (``cosim.pool``)."""
+
+    def __init__(self, settings, bus_params=None):
+        self.settings = settings
+        self.bus_params = bus_params
+        self._first = [self._build()]
+
+    def _build(self):
+        from ..bus.model import load_bus_model
+        from ..mpc.controller import MPCController
+
+        return MPCController(self.settings, bus_model=load_bus_model(self.bus_params))
+
+    def __call__(self, vid: str):
+        return self._first.pop() if self._first else self._build()
+
+    def __getstate__(self):
+        return {"settings": self.settings, "bus_params": self.bus_params}
+
+    def __setstate__(self, state):
+        self.settings = state["settings"]
+        self.bus_params = state["bus_params"]
+        self._first = []
 
 
 def prepare(request: RunRequest) -> PreparedRun:
@@ -320,29 +348,39 @@ def run_config(prep: PreparedRun) -> dict:
     r, s = prep.request, prep.settings
     cfg = {"command": r.command, "controller_name": r.controller, "horizon": prep.horizon,
            "solver_requested": r.solver, "solver_time_limit_ms": r.solver_time_limit_ms,
-           "settings": s.to_dict() if s is not None else None, "mass_kg": r.mass_kg}
+           "settings": s.to_dict() if s is not None else None, "mass_kg": r.mass_kg, "workers": r.workers}
     cfg.update(r.run_config)
     if prep.variant_notes:
         cfg["variant_notes"] = list(prep.variant_notes)
     return cfg
 
 
-def run_one(request: RunRequest, before_start: Callable[[PreparedRun], None] | None = None) -> RunResult:
-    """Prepare, call ``before_start(prepared)``, simulate (``cosim.driver.run_simulation``),
-    then drop an earlier run's files this run did not write again."""
-    from ..cosim.driver import RunOptions, run_simulation
+def run_options(prep: PreparedRun, **extra):
+    """The driver's ``RunOptions`` of a prepared run (``extra``: more ``RunOptions`` fields, e.g.
+    the ``step_hooks`` a benchmark times the steps with)."""
+    from ..cosim.driver import RunOptions
+
+    r = prep.request
+    return RunOptions(until_s=r.until_s, seed=r.seed, prediction=prep.settings.prediction if prep.settings else None,
+                      gui=r.gui, progress=r.progress, out_dir=prep.out_dir, trace_format=r.trace_format,
+                      run_config=run_config(prep), bus_params=r.bus_params, fuel_accounting=prep.accounting,
+                      begin_s=r.begin_s, sumo_args=r.sumo_args, sumo_outputs=r.sumo_outputs,
+                      sumo_output_format=r.sumo_output_format, sumo_warnings=r.sumo_warnings, network=r.network,
+                      workers=r.workers, **extra)
+
+
+def run_one(request: RunRequest, before_start: Callable[[PreparedRun], None] | None = None,
+            **extra) -> RunResult:
+    """Prepare, call ``before_start(prepared)``, simulate (``cosim.driver.run_simulation`` with
+    ``run_options(prepared, **extra)``), then drop an earlier run's files this run did not write
+    again."""
+    from ..cosim.driver import run_simulation
 
     prep = prepare(request)
     if before_start is not None:
         before_start(prep)
-    r = request
-    opts = RunOptions(until_s=r.until_s, seed=r.seed, prediction=prep.settings.prediction if prep.settings else None,
-                      gui=r.gui, progress=r.progress, out_dir=prep.out_dir, trace_format=r.trace_format,
-                      run_config=run_config(prep), bus_params=r.bus_params, fuel_accounting=prep.accounting,
-                      begin_s=r.begin_s, sumo_args=r.sumo_args, sumo_outputs=r.sumo_outputs,
-                      sumo_output_format=r.sumo_output_format, sumo_warnings=r.sumo_warnings, network=r.network)
     try:
-        sim = run_simulation(prep.scenario, prep.factory, opts)
+        sim = run_simulation(prep.scenario, prep.factory, run_options(prep, **extra))
     except BaseException:   # an interrupted or failed run leaves no half-written network tripinfo
         from ..cosim.sumo_command import drop_network_file
 
