@@ -28,6 +28,7 @@ import logging
 import multiprocessing as mp
 import pickle
 import signal
+import time
 from typing import Any, Callable
 
 from ..errors import InputError, one_line
@@ -46,12 +47,18 @@ class WorkerError(InputError):
 
 
 def _worker_main(conn, factory: Callable[[str], Any], index: int, log_level: int) -> None:
-    """The worker loop: ``("step", adds, drops, requests)`` -> ``("ok", results, warnings)``."""
+    """The worker loop: ``("step", adds, drops, requests)`` -> ``("ok", results, warnings, cpu_s)``
+    (``cpu_s``: the worker's CPU time so far, for benchmarks)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)   # Ctrl-C is the main process's to handle
     logging.basicConfig(level=log_level, format=f"worker {index}: %(levelname)s %(name)s: %(message)s")
     from .. import console
+    from ..mpc.miqp.blas import openblas_threads
     from .fleet import call_controller
 
+    # one OpenBLAS thread for the worker's life (the solves already run with one): K workers with
+    # OpenBLAS's spinning threads each would take the cores from one another
+    blas_scope = openblas_threads(1)   # kept: a collected generator would restore the threads
+    blas_scope.__enter__()
     counted = console.CountedWarnings().start()
     controllers: dict[str, Any] = {}
     while True:
@@ -79,7 +86,7 @@ def _worker_main(conn, factory: Callable[[str], Any], index: int, log_level: int
             conn.send(("fatal", f"controller worker {index}: a controller raised {one_line(repr(exc))}; "
                                 "the run was stopped and no results were written"))
             return
-        conn.send(("ok", results, counted.count))
+        conn.send(("ok", results, counted.count, time.process_time()))
 
 
 class ControllerPool:
@@ -102,6 +109,8 @@ class ControllerPool:
         self._adds: list[list[str]] = [[] for _ in range(workers)]
         self._drops: list[list[str]] = [[] for _ in range(workers)]
         self._warnings = [0] * workers
+        #: CPU seconds each worker has used so far (as of its last reply; ``tools/fleet_scaling.py``)
+        self.cpu_s = [0.0] * workers
         level = logging.getLogger().getEffectiveLevel()
         try:
             for i in range(workers):
@@ -153,6 +162,7 @@ class ControllerPool:
                 raise WorkerError(reply[1])
             out.update(reply[1])
             self._warnings[w] = int(reply[2])
+            self.cpu_s[w] = float(reply[3])
         return out
 
     def _send(self, w: int, msg) -> None:

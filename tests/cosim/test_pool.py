@@ -27,13 +27,14 @@ def _py(code: str, timeout: float = 240) -> dict:
 
 @pytest.fixture(scope="module")
 def fleet3(tmp_path_factory) -> Path:
-    """city_grid with 3 buses of line L1 departing at 0, 4 and 8 s (tools/fleet_scaling.py's variant)."""
+    """city_grid with 3 buses: bus0 of line L1 at 0 s, bus1 and bus2 on rings of blocks from 1 and 2 s
+    (tools/fleet_scaling.py's variant)."""
     sys.path.insert(0, str(REPO / "tools"))
     try:
         import fleet_scaling
     finally:
         sys.path.pop(0)
-    return fleet_scaling.city_grid_variant(3, 4.0, tmp_path_factory.mktemp("pool") / "city_grid_3")
+    return fleet_scaling.city_grid_variant(3, tmp_path_factory.mktemp("pool") / "city_grid_3")
 
 
 def _without_timing(summary: dict) -> dict:
@@ -79,7 +80,7 @@ from sumo_eacc.scenario import load_scenario
 from sumo_eacc.cosim.driver import run_simulation, RunOptions
 from pool_controllers import FollowerFactory
 sc = load_scenario({scen!r}, buses_all=True)
-r = run_simulation(sc, FollowerFactory(fail_every=23), RunOptions(until_s=30, workers={k}))
+r = run_simulation(sc, FollowerFactory(fail_every=23), RunOptions(until_s=20, workers={k}))
 cols = [c for c in r.trace.columns if c != "solve_ms"]
 print(json.dumps({{"summary": r.summary, "notes": r.notes,
                   "trace": r.trace[cols].astype(str).to_dict(orient="list")}}))
@@ -107,7 +108,7 @@ from sumo_eacc.errors import InputError
 from pool_controllers import FollowerFactory
 sc = load_scenario({str(fleet3)!r}, buses_all=True)
 try:
-    run_simulation(sc, FollowerFactory(die_at_call=30), RunOptions(until_s=40, workers=2, out_dir={str(out)!r},
+    run_simulation(sc, FollowerFactory(die_at_call=30), RunOptions(until_s=20, workers=2, out_dir={str(out)!r},
                                                                    sumo_outputs=("tripinfo",)))
     print(json.dumps({{"raised": None}}))
 except WorkerError as exc:
