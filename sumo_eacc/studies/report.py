@@ -379,7 +379,7 @@ def _network_tables(ok, groups, reference) -> list[str]:
                 cis = [t_interval(num(d, f"delta.network.{k}").tolist()) for k, _ in DELTA_KEYS]
                 if any(ci["n"] for ci in cis):
                     deltas.append([_scen_label(scen), g] + [_ci_cell(ci) for ci in cis]
-                                  + [verdict(cis[0]), verdict(cis[1])])
+                                  + [verdict(ci) for ci in cis[:3]])
             if "schedule_delay_s_mean" in d and d["schedule_delay_s_mean"].notna().any() and (d["controller"] != "sumo").all():
                 ci = t_interval(num(d, "schedule_delay_s_mean").tolist())
                 sched.append([_scen_label(scen), g, ci["n"], _ci_cell(ci), _fmt(num(d, "schedule_delay_s_max").max()),
@@ -398,9 +398,10 @@ def _network_tables(ok, groups, reference) -> list[str]:
                   f"Each run minus the {reference} run with the same seed and other settings; mean [95 % two-sided "
                   "Student-t interval, mean ± t(0.975, n−1)·sd/√n] over the pairs. Positive = more than "
                   f"{reference}. The means over finished trips compare different sets of vehicles when the "
-                  "runs finish different trips; the all-vehicles time loss does not.", "",
+                  "runs finish different trips; the all-vehicles time loss (finished and unfinished, up to the "
+                  "end) does not. The last three columns say what the interval of each non-bus delay says.", "",
                   _md_table(["scenario", "controller"] + [f"Δ {label}" for _, label in DELTA_KEYS]
-                            + ["non-bus travel time", "non-bus time loss"], deltas), ""]
+                            + ["travel time", "time loss", "time loss, all vehicles"], deltas), ""]
     if sched:
         lines += ["## Schedule adherence (against the sumo peer's same bus)", "",
                   "Arrival at each stop served minus the `sumo` run's same bus at the same stop, same seed and "
