@@ -51,11 +51,17 @@ def test_text_and_values_give_the_same_request():
     ({"until_s": 50, "begin_s": 60}, "--begin 60 must be before --until 50"),
     ({"sumo_outputs": "fcd,bogus"}, "bogus"),
     ({"start_stop": "maybe"}, "--start-stop must be one of"),
+    ({"network": "maybe"}, "--network must be 'on' or 'off'"),
 ])
 def test_bad_requests_are_one_line_input_errors(kw, needle):
     with pytest.raises(InputError) as exc:
         RunRequest("paper_corridor", **kw)
     assert needle in str(exc.value) and "\n" not in str(exc.value)
+
+
+def test_network_totals_are_on_by_default():
+    assert RunRequest("paper_corridor").network is True
+    assert RunRequest("paper_corridor", network="off").network is False
 
 
 def _meta(buses, **cfg):
