@@ -215,6 +215,10 @@ def main(args) -> int:
 
         figs = plot_folder(out)
         print(f"figures: {figs.out_dir}/ ({', '.join(str(p.relative_to(figs.out_dir)) for p in figs.files)})")
+    failure = sim.summary.get("failure")
+    if failure:   # a collision is a hard failure of the run (its result files are complete)
+        print(f"sumo-eacc run: error: the run failed: {failure}; results in {out}/", file=sys.stderr)
+        return 1
     return 0
 
 

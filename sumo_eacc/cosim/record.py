@@ -237,6 +237,19 @@ def _solved_ms(df: pd.DataFrame) -> np.ndarray:
     return solve[keep]
 
 
+def safety_failure(buses_df: pd.DataFrame) -> str | None:
+    """A collision of a controlled bus, anywhere (inside a junction or not), fails the run
+    (issue 20): one line saying so (``summary["failure"]``; ``sumo-eacc run`` then exits 1),
+    else None."""
+    hits = buses_df[buses_df["ev_collision"].fillna(0).astype(int) > 0]
+    if not len(hits):
+        return None
+    n = int(hits["ev_collision"].astype(int).sum())
+    first = hits.iloc[0]
+    return (f"{n} collision{'s' if n > 1 else ''} of controlled buses (first: {first['vehicle_id']} at "
+            f"t={float(first['time_s']):.1f} s on {first['edge']})")
+
+
 def summarize(trace: pd.DataFrame, config: dict, versions: dict | None = None) -> dict:
     """The run summary, from the trace and the run config only (see module doc).
 
@@ -273,6 +286,7 @@ def summarize(trace: pd.DataFrame, config: dict, versions: dict | None = None) -
         out["served_stops"] = [s for b in per_bus for s in b["served_stops"]]
         out["missed_stops"] = [s for b in per_bus for s in b["missed_stops"]]
         out["events"] = _events(out)
+        out["failure"] = safety_failure(buses_df)
         if "fuel_parts_g" in per_bus[0]:
             out["fuel_parts_g"] = {k: _f(sum(b["fuel_parts_g"][k] or 0.0 for b in per_bus))
                                    for k in per_bus[0]["fuel_parts_g"]}
