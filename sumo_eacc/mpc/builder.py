@@ -129,6 +129,11 @@ class Instance:
     #: The fuel still owed for the kinetic energy the bus must buy after the horizon to reach
     #: v_term: w_kinetic · max(0, v_term − v_N) (kJ per m/s; 0 = off).
     w_kinetic: float = 0.0
+    #: N: the hard safe gap d_k ≥ d_min + h_s v_k is relaxed by this much at step k (m; None =
+    #: zeros). Non-zero only when the measured gap is already below d_s (a cut-in, a merge, a
+    #: bus inserted close behind a car): the gap a bus braking comfortably still lacks at each
+    #: step (``MPCController._gap_relief``), so recovering is feasible without an emergency stop.
+    gap_relief_m: np.ndarray | None = None
     # cut pool rows for the "qp" form: c0·n + cv·w + cF·F ≤ 0 (N × CUTS_PER_STEP each)
     cut_c0: np.ndarray | None = None
     cut_cv: np.ndarray | None = None
@@ -182,6 +187,9 @@ class MPCProblem:
             "w_term": P(nonneg=True), "w_term_v": P(), "w_term_c": P(nonneg=True), "w_restart": P(nonneg=True),
             # the kinetic energy still to buy after the horizon, w_kin · max(0, v_term − v_N)
             "w_kin": P(nonneg=True), "v_kin": P(),
+            # how far the hard safe gap is relaxed at each step (0 unless the measured gap already
+            # violates it: Instance.gap_relief_m)
+            "gap_relief": P(N, nonneg=True),
         }
         p = self.p
         v = cp.Variable(N + 1, name="v")
@@ -204,7 +212,7 @@ class MPCProblem:
             v[1:] >= p["v_min"], v[1:] <= p["v_max"],
             B <= const.brake_max_kN,
             v[1:] - v[:-1] <= const.accel_max_mps2 * dt,           # the bus's max acceleration
-            d[1:] >= d_min_m + h_s_s * v[1:],                     # hard safe gap (eq. 7j)
+            d[1:] >= d_min_m + h_s_s * v[1:] - p["gap_relief"],   # hard safe gap (eq. 7j)
             d[1:] <= d_max_m + h_c_s * v[1:] + e3,                # soft desired gap (eq. 7k)
             s[1:] >= 0,                                           # never past an active stop line
             s[1:] - e4 <= stop_tolerance_m,                       # close to the line (eq. 8d)
@@ -325,6 +333,7 @@ class MPCProblem:
         _put(p["w_term_c"], w_t * float(inst.v_term_mps) ** 2)
         _put(p["w_restart"], float(inst.w_restart))
         _put(p["w_kin"], max(float(inst.w_kinetic), 0.0))
+        _put(p["gap_relief"], np.zeros(N) if inst.gap_relief_m is None else np.asarray(inst.gap_relief_m, float))
         _put(p["v_kin"], float(inst.v_term_mps))
         _put(p["c"], -dt / self.const.m_eq_t * (np.asarray(inst.resist_kN, float) + self.const.aero_offset_kN))
         for key in ("x00", "x10", "x01", "alpha", "beta", "gamma"):

@@ -31,7 +31,7 @@ from ..bus.fuel import STANDSTILL_MPS
 from . import solvers
 from .builder import (FAR_M, CUTS_PER_STEP, Instance, MPCProblem, Plan, ProblemShape, VehicleConstants,
                       f_app_kW, gear_arrays, stop_chords, tangent_cut)
-from .observation import Command, Observation
+from .observation import Command, LeaderObs, Observation
 from .prediction import predict_lead_speeds
 from .settings import MPCSettings
 
@@ -59,6 +59,9 @@ LIGHT_BEHIND_M = 0.5
 #: Lead prediction: no leader is predicted faster than this [m/s] (144 km/h: above any urban
 #: limit, a bound for a noisy speed measurement, not a behaviour).
 LEAD_SPEED_CAP_MPS = 40.0
+#: A relaxed safe gap (``MPCController._gap_relief``) leaves this much room beyond the comfortable
+#: braking plan that meets it exactly (solver tolerances must not make that plan infeasible).
+GAP_RELIEF_MARGIN_M = 0.05
 #: A plan counts as exceeding P_max only by more than this [kW] (0.25 % of the 210 kW engine:
 #: below what the per-gear fuel-power fit resolves, its RMSE is 6-17 kW).
 POWER_VIOLATION_TOL_KW = 0.5
@@ -225,7 +228,8 @@ class MPCController:
                                             choice=s.green_wave_choice)
                 v_ref = gw.v_ref_mps
                 tag = "green-wave" if gw.feasible else "plan-stop"
-                if not gw.feasible and gw.stop_at is not None and gw.stop_at.kind != "bus_stop":
+                if not gw.feasible and gw.stop_at is not None and gw.stop_at.kind != "bus_stop" \
+                        and not self._clears_actuated_green(gw.stop_at, v, v_cap):
                     aim = self._red_aim(gw.stop_at, v)
                     if aim is not None:
                         targets.append(StopTarget("red", gw.stop_at.tls_id, aim))
@@ -251,6 +255,17 @@ class MPCController:
             return None, v_ref, tag
         best = min(targets, key=lambda t: t.distance_m)
         return best, v_ref, ("stop-" + best.kind)
+
+    def _clears_actuated_green(self, light: spat.LightAhead, v: float, v_cap: float) -> bool:
+        """An actuated light that is green now and that the bus may pass by the amber rule
+        (``spat.must_stop_for``: it can cross before the latest end of this green): the green wave
+        sees only the guaranteed green, which ends at the next possible switch -- under its 2 s
+        margin at every step while SUMO extends the phase step by step -- so it found no green
+        speed and planned a stop at a green line. The stop is planned when the amber comes
+        (Berlin GS_cluster_1673527224: a bus stood 0.3 m before that green line for 40 s)."""
+        s = self.settings
+        return (not light.exact and light.current_state == "G"
+                and not spat.must_stop_for(light, v, s.max_brake_decel_mps2, v_max_mps=v_cap, margin_s=1.0))
 
     def _red_aim(self, light: spat.LightAhead, v: float) -> float | None:
         """Where the front should halt for ``light`` (m ahead), or None: proceed.
@@ -349,16 +364,60 @@ class MPCController:
         # sets the pace (FTMPC holds a braking leader's speed, and pricing the catch-up closed
         # the gap to a leader stopping at a red until the safe gap was infeasible)
         w_kinetic = self._kinetic_to_go(v0, v_term) if w_term > 0.0 and not following else 0.0
+        gap_relief = self._gap_relief(v0, d0, vp, resist_kN, leader) if following else None
         inst = Instance(
             v0_mps=v0, d0_m=d0, s0_m=s0, f_prev_kN=self.f_applied_kN, n_prev=self.n_applied,
             vp_mps=vp, v_min_mps=np.zeros(N), v_max_mps=np.maximum(limits, 0.1),
             v_ref_mps=np.full(N, min(v_ref, v_cap)), resist_kN=resist_kN,
             x00=g["x00"], x10=g["x10"], x01=g["x01"], alpha=g["alpha"], beta=g["beta"], gamma=g["gamma"],
             ft_max_kN=g["ft_max_kN"], p_max_kW=g["p_max_kW"], w_gap=w_gap, w_stop=w_stop, w_ref=w_ref,
-            w_term=w_term, v_term_mps=v_term, w_restart=w_restart, w_kinetic=w_kinetic, gear_index=gears)
+            w_term=w_term, v_term_mps=v_term, w_restart=w_restart, w_kinetic=w_kinetic, gear_index=gears,
+            gap_relief_m=gap_relief)
         if self.problem.shape.power_form == "qp":
             self._seed_cuts(inst, prev_v, g)
         return inst, mode, stop, float(min(v_ref, v_cap))
+
+    def _gap_relief(self, v0: float, d0: float, vp: np.ndarray, resist_kN: np.ndarray,
+                    leader: LeaderObs | None = None) -> np.ndarray | None:
+        """How far the hard safe gap is relaxed at each horizon step (``Instance.gap_relief_m``),
+        or None (not at all) while some plan from the measured state keeps it.
+
+        No plan keeps d_k >= d_s(v_k) = d_min + h_s v_k from the first step when the measured gap is
+        already below d_s (a car cutting in, a vehicle merging in front inside a junction at ~3 m,
+        a bus inserted close behind a car), nor later when the leader brakes to a stop harder than
+        the bus can follow (a car stopping to yield at 3 m/s²: the bus at 11 m/s 23.5 m behind
+        needed 3.1 m/s² > its 3.0): the problem was infeasible and the bus got a shifted old plan
+        or the level-3 safe stop (issue 20). Then step k may lack what a reference plan lacks there
+        behind the predicted leader, plus ``GAP_RELIEF_MARGIN_M``. When the gap is violated now,
+        the reference brakes at ``comfort_decel_mps2`` -- the MPC recovers at least that fast, with
+        no emergency stop -- or harder, up to the brake limit, when that would not stop the bus
+        d_min behind where the leader would stop (braking as hard as it brakes now, at least
+        comfortably). When the gap holds now it brakes at the brake limit (the plan keeping the largest
+        d_k - h_s v_k at every step: the relief is 0 wherever the problem was feasible without it,
+        and its numbers are then exactly those without it)."""
+        s = self.settings
+        N, dt = s.horizon, s.dt_s
+        vp = np.asarray(vp, float)[: N + 1]
+        if d0 < s.d_min_m + s.h_s_s * v0:
+            v_l = float(vp[0])
+            b_l = max(s.comfort_decel_mps2, -float(leader.accel_mps2) if leader is not None else 0.0)
+            room = d0 + v_l * v_l / (2.0 * b_l) - s.d_min_m
+            need = v0 * v0 / (2.0 * room) if room > 1e-6 else float("inf")
+            decel = min(max(s.comfort_decel_mps2, need), s.max_brake_decel_mps2)
+            v = np.maximum(v0 - decel * dt * np.arange(N + 1), 0.0)
+        else:   # the bus's own model at full brake, no traction (builder: v' = a v + b (F - B) + c)
+            c = self.const
+            a, b = 1.0 - dt * c.aero_slope_kN_per_mps / c.m_eq_t, dt / c.m_eq_t
+            drift = -b * (np.asarray(resist_kN, float) + c.aero_offset_kN)
+            v = np.empty(N + 1)
+            v[0] = v0
+            for k in range(N):
+                v[k + 1] = max(0.0, a * v[k] - b * c.brake_max_kN + drift[k])
+        d = d0 + np.concatenate([[0.0], np.cumsum(dt / 2 * (vp[:-1] + vp[1:] - v[:-1] - v[1:]))])
+        short = s.d_min_m + s.h_s_s * v[1:] - d[1:]
+        if not np.any(short > 0.0):
+            return None
+        return np.where(short > 0.0, short + GAP_RELIEF_MARGIN_M, 0.0)
 
     def _kinetic_to_go(self, v0: float, v_term: float) -> float:
         """w_kinetic [kJ per m/s]: the fuel of the kinetic energy still to buy after the horizon,

@@ -1,0 +1,48 @@
+"""An actuated light that is green now, seen from its stop line (Berlin GS_cluster_1673527224,
+issue 20 liveness): SUMO extends the green phase step by step, so the SPaT reader's guaranteed
+green always ends at the next possible switch, 0-2 s ahead -- under the green wave's 2 s margin.
+The HMPC found no green-wave speed and planned a stop at the green line: a bus stood 0.3 m
+before it for 40 s (stalled_s). By the amber rule (``spat.must_stop_for``: it can cross before
+the green's latest end) it must go, and stop only when the amber comes."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from sumo_eacc.mpc.controller import MPCController
+from sumo_eacc.mpc.observation import Observation
+from sumo_eacc.mpc.settings import MPCSettings
+from sumo_eacc.spat import LightAhead, SignalWindow
+
+DT = 0.2
+
+
+def _obs(t, v, d_line, next_in, latest):
+    light = LightAhead("GS", d_line, (SignalWindow(0.0, next_in, "G"), SignalWindow(next_in, next_in + 300.0, "R")),
+                       exact=False, green_latest_end_s=latest)
+    return Observation(time_s=t, speed_mps=v, accel_mps2=0.0, profile_distance_m=np.array([0.0, 5000.0]),
+                       profile_grade_rad=np.zeros(2), profile_speed_limit_mps=np.full(2, 13.89), lights=(light,),
+                       leader=None, bus_stop=None)
+
+
+@pytest.mark.parametrize("horizon", [8, 15])
+def test_the_bus_crosses_an_extended_actuated_green_from_its_line(horizon):
+    c = MPCController(MPCSettings(formulation="hmpc", horizon=horizon))
+    v, x = 0.0, 0.0
+    for k in range(25):                                   # 5 s
+        next_in = 2.0 - (0.2 * k) % 2.0                   # SUMO's next switch, extended every 2 s
+        cmd = c.step(_obs(0.2 * k, v, 0.3 - x, next_in, latest=39.0))
+        x += DT / 2 * (v + cmd.speed_mps)
+        v = cmd.speed_mps
+        if x > 0.3:
+            break
+    assert x > 0.3, f"the bus stood at the green line ({x:.2f} m in 5 s; last mode {cmd.mode})"
+
+
+def test_an_actuated_green_that_cannot_last_is_still_stopped_for():
+    """The same light whose green cannot last until the bus arrives (latest end 1.5 s, 60 m at
+    8 m/s): the stop is planned as before."""
+    c = MPCController(MPCSettings(formulation="hmpc", horizon=8))
+    cmd = c.step(_obs(0.0, 8.0, 60.0, 1.5, latest=1.5))
+    assert cmd.mode.startswith("stop-red") or cmd.mode == "plan-stop", cmd.mode
