@@ -25,7 +25,9 @@ be recomputed from the trace alone):
 * ``ev_teleport`` (SUMO's teleport, or a jump along the route the speed cannot explain, e.g.
   ``vehicle.moveTo``; a teleport that takes the bus off the network is counted once, on its last
   row before it, and the bus is recorded again when SUMO puts it back), ``ev_vanished`` (removed
-  without arriving), ``ev_cut_in``,
+  without arriving), ``ev_cut_in`` (a new leader more than ``CUT_IN_DROP_M`` closer than the one
+  before, or, where there was none, closer than the safe gap: a vehicle merging or crossing in
+  front inside a junction, seen at 2.6 m, issue 19 finding 4),
   ``ev_leader_vanished`` (the leader left the simulation while within sensor range),
   ``ev_program_change`` (the bus's next light changed program or timing at run time; the
   driver's ``TlsWatch`` says which lights changed).
@@ -45,6 +47,8 @@ EVENT_COLUMNS = (
 )
 
 STOP_TOL_M = 0.5
+#: a new leader this much closer than the previous one cut in
+CUT_IN_DROP_M = 3.0
 HALT_MPS = 0.1
 #: getStopState bit of a vehicle parked at its stop (off the lane; libsumo's stopState bit 1)
 STOP_PARKING = 2
@@ -165,8 +169,9 @@ class BusMonitor:
         if st.leader_id:
             if math.isfinite(safe_gap_m):
                 ev["gap_margin_m"] = st.leader_gap_m - safe_gap_m
-            if prev is not None and prev.leader_id and prev.leader_id != st.leader_id \
-                    and st.leader_gap_m < prev.leader_gap_m - 3.0:
+            if prev is not None and prev.leader_id != st.leader_id and (
+                    (prev.leader_id and st.leader_gap_m < prev.leader_gap_m - CUT_IN_DROP_M)
+                    or (not prev.leader_id and st.leader_gap_m < safe_gap_m)):
                 ev["ev_cut_in"] = 1
         # the leader left the simulation without arriving (also when another car is seen behind it)
         if prev is not None and prev.leader_id and prev.leader_id != st.leader_id \

@@ -22,11 +22,15 @@ Conventions
   area ahead or before a junction whose exit is blocked is ``Sensed.junction_stop_m`` (NaN: none;
   the reason and the vehicle beside it), and reaches the controller as a red light of kind
   ``junction`` at that distance among ``Observation.lights`` (``ObserverConfig.junction_guard``
-  False: not read, as before issue 20). While such a stop is active before the leader's back, or
-  the leader is one SUMO reports on an internal lane crossing or merging in front of the bus
-  (``Sensed.leader_is_link``: its gap is to the conflict point, 2.6 m for a bus waiting at the
-  line), it is not the Observation's leader: the bus halts before reaching it anyway, and a gap
-  below the safe gap it did not cause made the MPC infeasible (level-3 fallbacks while waiting).
+  False: not read, as before issue 20). A leader SUMO reports on an internal lane of the junction
+  ahead crossing or merging in front of the bus (``Sensed.leader_is_link``) is such a stop of its
+  own (reason ``link``): SUMO's gap to it is to the conflict point (clipped at 0 + minGap: 2.6 m
+  for a bus waiting at the line), the point the bus must not pass before that vehicle has gone,
+  as SUMO's own driver treats it. While a junction stop is active before the leader's back, or
+  the leader is a link leader, it is not the Observation's leader: the bus halts before reaching
+  it anyway, and a gap below the safe gap it did not cause made the MPC infeasible (shared
+  corridor: busN.3 waiting at the minor road's line while busW.3 merged in front, 5 level-3
+  fallbacks while standing).
   A light whose line lies less than the bus's length + minGap behind the exit of the junction
   it approaches is given with its line at that junction's entry (``_lines_before_junctions``).
 """
@@ -86,7 +90,7 @@ class Sensed:
     length_m: float = 12.0
     fuel_hbefa_g_s: float = float("nan")  # SUMO's getFuelConsumption (HBEFA4), g/s
     junction_stop_m: float = float("nan")  # front -> where it must halt for a junction (cosim.junction)
-    junction_reason: str = ""              # "foe" | "exit" | ""
+    junction_reason: str = ""              # "foe" | "exit" | "link" | ""
     junction_vehicle: str = ""             # the foe in the conflict area / the exit's blocker
     junction_id: str = ""
     leader_is_link: bool = False           # the leader crosses/merges in the junction ahead (junction.is_link_leader)
@@ -314,8 +318,20 @@ class Observer:
                 st.junction_stop_m, st.junction_reason = js.distance_m, js.reason
                 st.junction_vehicle, st.junction_id = js.vehicle_id, js.junction_id
             if st.leader_id:
-                st.leader_is_link = is_link_leader(V.getLaneID(st.leader_id), lane, self.junction.ahead)
+                self._link_leader_stop(st, V.getLaneID(st.leader_id), lane)
         return st
+
+    def _link_leader_stop(self, st: Sensed, leader_lane: str, lane: str) -> None:
+        """A leader crossing or merging in front of the bus in the junction ahead
+        (``junction.is_link_leader``) is a junction stop (reason ``link``) at SUMO's gap to it, less
+        the minGap the observer added: the conflict point the bus must not pass before that vehicle
+        has gone (SUMO clips it at 0). Kept when a junction stop is nearer already."""
+        ahead = self.junction.ahead
+        st.leader_is_link = is_link_leader(leader_lane, lane, ahead)
+        d = max(0.0, st.leader_gap_m - self.min_gap)
+        if st.leader_is_link and not d >= st.junction_stop_m:    # NaN: no stop yet
+            st.junction_stop_m, st.junction_reason = d, "link"
+            st.junction_vehicle, st.junction_id = st.leader_id, ahead.junction_id
 
     def observe(self, now_s: float, st: Sensed | None = None) -> tuple[Observation, Sensed]:
         st = st or self.sense(now_s)

@@ -159,3 +159,23 @@ def test_a_leader_in_a_teleport_has_not_vanished():
 
     assert run(frozenset(("car",))) == 0
     assert run(frozenset()) == 1
+
+
+def test_a_vehicle_merging_in_front_where_there_was_no_leader_is_a_cut_in():
+    """Issue 19 finding 4: a vehicle merging (or crossing) in front inside a junction appears as
+    the leader at ~2.6 m where there was none; that is a cut-in. One entering the sensor range far
+    ahead is not, and neither is the same leader seen again."""
+    m = BusMonitor("bus")
+    m.update(_st(0, 0, 0.0), _ev(0, ("bus",)))
+    ev = m.update(_st(0.2, 0, 0.0, leader_id="busW", leader_gap_m=2.6, leader_speed_mps=4.4),
+                  _ev(0.2, ("bus", "busW")), safe_gap_m=4.0)
+    assert ev["ev_cut_in"] == 1
+    ev = m.update(_st(0.4, 0, 0.0, leader_id="busW", leader_gap_m=2.7, leader_speed_mps=4.5),
+                  _ev(0.4, ("bus", "busW")), safe_gap_m=4.0)
+    assert ev["ev_cut_in"] == 0
+    m = BusMonitor("bus")
+    m.update(_st(0, 0, 10.0), _ev(0, ("bus",)))
+    ev = m.update(_st(0.2, 2, 10.0, leader_id="car", leader_gap_m=95.0, leader_speed_mps=10.0),
+                  _ev(0.2, ("bus", "car")), safe_gap_m=14.0)
+    assert ev["ev_cut_in"] == 0
+    assert m.counts.get("ev_cut_in", 0) == 0

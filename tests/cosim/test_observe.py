@@ -83,7 +83,7 @@ def test_observe_matches_libsumo():
     # the corridor's cross traffic is in the conflict areas of its signalized junctions at times
     assert out["junction"], "cross traffic seen in a conflict area ahead"
     for n, d, raw_d, state, reason in out["junction"]:
-        assert n == 1 and d == pytest.approx(raw_d) and state == "R" and reason in ("foe", "exit")
+        assert n == 1 and d == pytest.approx(raw_d) and state == "R" and reason in ("foe", "exit", "link")
     # its cost per call is reported, never asserted (a loaded machine is no fault of the code; the
     # whole loop's speed is the benchmark tools/corridor_realtime.py)
     print(f"observe: {out['us_per_observe']:.0f} us")
@@ -110,3 +110,39 @@ def test_a_line_just_behind_a_junction_is_planned_at_the_junction_entry():
     assert out[1] is far and out[2] is stop
     ob.junction = SimpleNamespace(ahead=None)          # inside the junction: the real line
     assert ob._lines_before_junctions((near,))[0] is near
+
+
+def test_a_leader_merging_in_front_in_the_junction_ahead_is_a_junction_stop_not_a_leader():
+    """Shared corridor (test_junction_scenarios): busN.3 waits at the minor road's line while busW.3
+    merges in front through the junction; SUMO reports busW.3 as its leader at 0.1 m + minGap.
+    Given to the MPC as a leader below the safe gap d_min = 4 m, every plan was infeasible (5
+    level-3 fallbacks while standing). It is a junction stop at the conflict point instead."""
+    import math
+    from types import SimpleNamespace
+
+    from sumo_eacc.cosim.junction import JunctionAhead
+    from sumo_eacc.cosim.observe import Observer, Sensed
+
+    ob = object.__new__(Observer)
+    ob.length, ob.min_gap = 12.0, 2.5
+    ob.junction = SimpleNamespace(ahead=JunctionAhead("A", 0.1, ":A_0_0", "AE_0", 9.0))
+    st = Sensed(vehicle_id="busN.3", time_s=291.8, edge="NA", lane="NA_0", lane_pos_m=295.9, route_index=0,
+                route_pos_m=295.9, distance_m=295.9, speed_mps=0.0, accel_mps2=0.0, grade_rad=0.0,
+                speed_limit_mps=13.89, stop_state=0, leader_id="busW.3", leader_gap_m=2.6, leader_speed_mps=4.4)
+    ob._link_leader_stop(st, ":A_1_0", "NA_0")
+    assert st.leader_is_link and st.junction_reason == "link" and st.junction_vehicle == "busW.3"
+    assert st.junction_stop_m == pytest.approx(0.1) and st.junction_id == "A"
+    # a nearer junction stop (a foe) is kept
+    st2 = dataclasses_replace(st, junction_stop_m=0.0, junction_reason="foe", junction_vehicle="car", leader_is_link=False)
+    ob._link_leader_stop(st2, ":A_1_0", "NA_0")
+    assert (st2.junction_stop_m, st2.junction_reason, st2.junction_vehicle) == (0.0, "foe", "car")
+    # a leader on the bus's own via lane, or after the junction, is followed: no stop
+    st3 = dataclasses_replace(st, junction_stop_m=math.nan, junction_reason="", leader_is_link=False)
+    ob._link_leader_stop(st3, "AE_0", "NA_0")
+    assert not st3.leader_is_link and math.isnan(st3.junction_stop_m)
+
+
+def dataclasses_replace(obj, **kw):
+    import dataclasses
+
+    return dataclasses.replace(obj, **kw)
