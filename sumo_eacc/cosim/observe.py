@@ -23,14 +23,12 @@ Conventions
   the reason and the vehicle beside it), and reaches the controller as a red light of kind
   ``junction`` at that distance among ``Observation.lights`` (``ObserverConfig.junction_guard``
   False: not read, as before issue 20). A leader SUMO reports on an internal lane of the junction
-  ahead crossing or merging in front of the bus (``Sensed.leader_is_link``) is such a stop of its
-  own (reason ``link``): SUMO's gap to it is to the conflict point (clipped at 0 + minGap: 2.6 m
-  for a bus waiting at the line), the point the bus must not pass before that vehicle has gone,
-  as SUMO's own driver treats it. While a junction stop is active before the leader's back, or
-  the leader is a link leader, it is not the Observation's leader: the bus halts before reaching
-  it anyway, and a gap below the safe gap it did not cause made the MPC infeasible (shared
-  corridor: busN.3 waiting at the minor road's line while busW.3 merged in front, 5 level-3
-  fallbacks while standing).
+  ahead crossing in front of the bus (``Sensed.leader_is_link``; not one merging into its exit
+  lane, which it follows) is such a stop of its own (reason ``link``): SUMO's gap to it is to the
+  conflict point (clipped at 0 + minGap), the point the bus must not pass before that vehicle has
+  gone. While a junction stop is active before the leader's back, or the leader is such a link
+  leader, it is not the Observation's leader: the bus halts before reaching it anyway, and a gap
+  below the safe gap it did not cause made the MPC infeasible (level-3 fallbacks while waiting).
   A light whose line lies less than the bus's length + minGap behind the exit of the junction
   it approaches is given with its line at that junction's entry (``_lines_before_junctions``).
 """
@@ -322,12 +320,17 @@ class Observer:
         return st
 
     def _link_leader_stop(self, st: Sensed, leader_lane: str, lane: str) -> None:
-        """A leader crossing or merging in front of the bus in the junction ahead
-        (``junction.is_link_leader``) is a junction stop (reason ``link``) at SUMO's gap to it, less
-        the minGap the observer added: the conflict point the bus must not pass before that vehicle
-        has gone (SUMO clips it at 0). Kept when a junction stop is nearer already."""
+        """A leader crossing in front of the bus in the junction ahead (``junction.is_link_leader``
+        on a lane that does not lead into the bus's exit lane) is a junction stop (reason ``link``)
+        at SUMO's gap to it, less the minGap the observer added: the conflict point the bus must not
+        pass before that vehicle has gone (SUMO clips it at 0). Kept when a junction stop is nearer
+        already. One merging into the bus's exit lane is followed: it stays the leader (its gap is
+        a following gap behind its back, not a point to stop at -- a car merging ahead of a bus
+        braking for the red line behind the merge was at 3.2 m, a stop there infeasible; the MPC's
+        relaxed safe gap, ``MPCController._gap_relief``, copes with it being close)."""
         ahead = self.junction.ahead
-        st.leader_is_link = is_link_leader(leader_lane, lane, ahead)
+        st.leader_is_link = (is_link_leader(leader_lane, lane, ahead)
+                             and not any(c[0] == ahead.exit_lane for c in self.sim.lane.getLinks(leader_lane)))
         d = max(0.0, st.leader_gap_m - self.min_gap)
         if st.leader_is_link and not d >= st.junction_stop_m:    # NaN: no stop yet
             st.junction_stop_m, st.junction_reason = d, "link"

@@ -2,8 +2,8 @@
 junction where a car stalls across the bus's path, a merge inside a junction, a bus stop at the
 end of a turn lane whose exit backs up, and two lines sharing a corridor and its stops. Every
 bus is controlled (``--buses all``); each run must end with 0 collisions, 0 teleports, 0 s
-standing inside a junction, every route completed, and fallbacks under 1 % of the bus-steps
-(the issue's 0.1 % needs MPC work: see ``assert_safe_and_live``).
+standing inside a junction, no engine-off crawl inside one, every route completed, and
+fallbacks under 0.1 % of the bus-steps (see ``assert_safe_and_live``).
 
 On main before issue 20 (speedMode 0 with priority, no junction foes, no exit check) the stalled
 car is hit (collision) and buses stood inside the junctions of the turn-lane and shared-corridor
@@ -120,11 +120,16 @@ def assert_safe_and_live(s: dict, out: Path, min_buses: int) -> pd.DataFrame:
     assert s["teleports"] == 0
     assert s["red_light_violations"] == 0
     assert int(inside.sum()) == 0, f"buses stood inside a junction for {0.2 * inside.sum():.1f} s"
-    # the issue's goal is < 0.1 % of the bus-steps; measured 0.07-0.62 % here, every one of them
-    # the MPC's hard safe gap made infeasible by a leader: braking harder than the MPC's 3 m/s²,
-    # cutting in (a lane change to the turn lane, a merge) closer than d_min, or a bus inserted
-    # behind a car below the safe gap (issue 20 note); before the junction guard 0.45-5.4 %
-    assert (levels > 0).mean() < 0.01, f"fallbacks on {(levels > 0).mean():.2%} of the bus-steps"
+    # issue 19 finding 5: never an engine-off coast to a crawl inside a junction (measured 0 rows in
+    # these five and in Berlin --buses all N=8 900 s at 4e14142; a guard, no mechanism forbids it)
+    crawl_off = (b["edge"].astype(str).str.startswith(":") & (b["speed_mps"] < 1.0)
+                 & ~b["engine_on"].astype(bool))
+    assert int(crawl_off.sum()) == 0, f"engine off below 1 m/s inside a junction on {int(crawl_off.sum())} rows"
+    # the issue's goal, < 0.1 % of the bus-steps (measured 0-0.078 % at 4e14142 + the merge rule of
+    # observe._link_leader_stop; 0.07-0.62 % before the MPC's relaxed safe gap, 1b61433). Left: a
+    # bus at 1.8 m/s when a foe appears at the junction entry (its stop 0 m ahead, merge), and a
+    # bus standing at a red line 0.3 m ahead (turn lane), 2-3 level-2/3 steps each
+    assert (levels > 0).mean() < 0.001, f"fallbacks on {(levels > 0).mean():.2%} of the bus-steps"
     assert s["route_completed"] is True
     return b
 

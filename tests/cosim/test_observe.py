@@ -112,34 +112,39 @@ def test_a_line_just_behind_a_junction_is_planned_at_the_junction_entry():
     assert ob._lines_before_junctions((near,))[0] is near
 
 
-def test_a_leader_merging_in_front_in_the_junction_ahead_is_a_junction_stop_not_a_leader():
-    """Shared corridor (test_junction_scenarios): busN.3 waits at the minor road's line while busW.3
-    merges in front through the junction; SUMO reports busW.3 as its leader at 0.1 m + minGap.
-    Given to the MPC as a leader below the safe gap d_min = 4 m, every plan was infeasible (5
-    level-3 fallbacks while standing). It is a junction stop at the conflict point instead."""
+def test_a_leader_crossing_in_front_in_the_junction_ahead_is_a_junction_stop_not_a_leader():
+    """SUMO reports a vehicle crossing the bus's path inside the junction ahead as its leader at
+    the conflict point (0.1 m + minGap for a bus waiting at the line): given to the MPC as a leader
+    below the safe gap d_min = 4 m, every plan was infeasible (level-3 fallbacks while standing).
+    It is a junction stop at the conflict point instead. One merging into the bus's exit lane is
+    followed (its gap is behind its back: a stop there was infeasible for a bus braking for the
+    red line behind the merge)."""
     import math
     from types import SimpleNamespace
 
     from sumo_eacc.cosim.junction import JunctionAhead
     from sumo_eacc.cosim.observe import Observer, Sensed
 
+    links = {":A_1_0": [("AS_0",)], ":A_2_0": [("AE_0",)]}      # crossing to AS / merging into AE
     ob = object.__new__(Observer)
     ob.length, ob.min_gap = 12.0, 2.5
+    ob.sim = SimpleNamespace(lane=SimpleNamespace(getLinks=lambda lane: links.get(lane, [])))
     ob.junction = SimpleNamespace(ahead=JunctionAhead("A", 0.1, ":A_0_0", "AE_0", 9.0))
     st = Sensed(vehicle_id="busN.3", time_s=291.8, edge="NA", lane="NA_0", lane_pos_m=295.9, route_index=0,
                 route_pos_m=295.9, distance_m=295.9, speed_mps=0.0, accel_mps2=0.0, grade_rad=0.0,
-                speed_limit_mps=13.89, stop_state=0, leader_id="busW.3", leader_gap_m=2.6, leader_speed_mps=4.4)
+                speed_limit_mps=13.89, stop_state=0, leader_id="car", leader_gap_m=2.6, leader_speed_mps=4.4)
     ob._link_leader_stop(st, ":A_1_0", "NA_0")
-    assert st.leader_is_link and st.junction_reason == "link" and st.junction_vehicle == "busW.3"
+    assert st.leader_is_link and st.junction_reason == "link" and st.junction_vehicle == "car"
     assert st.junction_stop_m == pytest.approx(0.1) and st.junction_id == "A"
     # a nearer junction stop (a foe) is kept
-    st2 = dataclasses_replace(st, junction_stop_m=0.0, junction_reason="foe", junction_vehicle="car", leader_is_link=False)
+    st2 = dataclasses_replace(st, junction_stop_m=0.0, junction_reason="foe", junction_vehicle="car2", leader_is_link=False)
     ob._link_leader_stop(st2, ":A_1_0", "NA_0")
-    assert (st2.junction_stop_m, st2.junction_reason, st2.junction_vehicle) == (0.0, "foe", "car")
-    # a leader on the bus's own via lane, or after the junction, is followed: no stop
-    st3 = dataclasses_replace(st, junction_stop_m=math.nan, junction_reason="", leader_is_link=False)
-    ob._link_leader_stop(st3, "AE_0", "NA_0")
-    assert not st3.leader_is_link and math.isnan(st3.junction_stop_m)
+    assert (st2.junction_stop_m, st2.junction_reason, st2.junction_vehicle) == (0.0, "foe", "car2")
+    # merging into the exit lane, on the bus's own via lane, or after the junction: followed, no stop
+    for lane in (":A_2_0", ":A_0_0", "AE_0"):
+        st3 = dataclasses_replace(st, junction_stop_m=math.nan, junction_reason="", leader_is_link=False)
+        ob._link_leader_stop(st3, lane, "NA_0")
+        assert not st3.leader_is_link and math.isnan(st3.junction_stop_m), lane
 
 
 def dataclasses_replace(obj, **kw):
