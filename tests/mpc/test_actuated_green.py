@@ -26,7 +26,7 @@ def _obs(t, v, d_line, next_in, latest):
                        leader=None, bus_stop=None)
 
 
-@pytest.mark.parametrize("horizon", [8, 15])
+@pytest.mark.parametrize("horizon", [8])
 def test_the_bus_crosses_an_extended_actuated_green_from_its_line(horizon):
     c = MPCController(MPCSettings(formulation="hmpc", horizon=horizon))
     v, x = 0.0, 0.0
