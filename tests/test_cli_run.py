@@ -80,7 +80,9 @@ def test_corridor_peer_run_and_resummarize(tmp_path, peer):
     assert s["versions"]["sumo"] and s["versions"]["libsumo"]
     # the trace alone re-summarizes to the same numbers
     again = summarize(read_trace(out / "trace.parquet"), s["config"], s["versions"])
-    assert again == s
+    # the network totals of all vehicles come from SUMO's tripinfo, not from the trace
+    assert "network" not in again and s["network"]["vehicles"] > 0
+    assert again == {k: v for k, v in s.items() if k != "network"}
     if peer == "glosa":
         assert "--device.glosa.explicit" in s["config"]["sumo_command"]
 
@@ -99,4 +101,4 @@ def test_same_seed_same_numbers_and_csv(tmp_path):
     assert strip(sa) == strip(sb)
     assert (b / "trace.csv").is_file() and not (b / "trace.parquet").exists()
     again = summarize(read_trace(b / "trace.csv"), sb["config"], sb["versions"])
-    assert strip(again) == strip(sb)
+    assert strip(again) == {k: v for k, v in strip(sb).items() if k != "network"}   # network: SUMO's tripinfo
