@@ -178,6 +178,11 @@ class EngineMap:
 
 
 # ------------------------------------------------------------------------------------------
+#: the smallest FC_CI60 grid the reader accepts (the low-torque repair reads torque column 3)
+MIN_GRID_SPEEDS = 3
+MIN_GRID_TORQUES = 4
+
+
 def _read_advisor(long_path: Path, limits_path: Path, json_path: Path | None):
     try:
         with open(long_path, newline="") as fh:
@@ -192,8 +197,20 @@ def _read_advisor(long_path: Path, limits_path: Path, json_path: Path | None):
         lim_torque = np.array([float(r["max_torque_Nm"]) for r in lrows])
     except (KeyError, ValueError, TypeError) as exc:
         raise InputError(f"engine map {long_path.parent}: malformed FC_CI60 table ({exc!s})") from None
+    where = f"engine map {long_path.parent}"
+    if not (np.all(np.isfinite(speed)) and np.all(np.isfinite(torque)) and np.all(np.isfinite(fuel))
+            and np.all(np.isfinite(lim_speed)) and np.all(np.isfinite(lim_torque))):
+        raise InputError(f"{where}: a cell of the FC_CI60 tables is not a finite number")
     ws = np.unique(speed)
     ts = np.unique(torque)
+    if ws.size < MIN_GRID_SPEEDS or ts.size < MIN_GRID_TORQUES:
+        raise InputError(f"{where}: the fuel map has {ws.size} speeds x {ts.size} torques; at least "
+                         f"{MIN_GRID_SPEEDS} x {MIN_GRID_TORQUES} are needed")
+    if lim_speed.size < 2 or np.any(np.diff(lim_speed) <= 0) or np.any(lim_torque <= 0):
+        raise InputError(f"{where}: the full-load table needs at least 2 rows of increasing speed "
+                         "and positive torque")
+    if np.any(fuel < 0) or ws[0] < 0 or ts[0] < 0:
+        raise InputError(f"{where}: negative speed, torque or fuel in the fuel map")
     if ws.size * ts.size != speed.size:
         raise InputError(f"engine map {long_path}: not a full speed x torque grid")
     grid = np.full((ws.size, ts.size), np.nan)

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import InputError
 from .engine import EngineMap
 from .gearbox import best_gear, gear_speed_limits_mps, max_traction_N
 from .params import BusParams
@@ -162,7 +163,9 @@ def fit_gears(p: BusParams, engine: EngineMap, grid: RegionGrid | None = None) -
     for gi in range(p.n_gears):
         mask = grid.gear == gi
         if not np.any(mask):
-            raise RuntimeError(f"gear {gi + 1} is never chosen by the gear rule: check the gear ratios")
+            raise InputError(f"gear {gi + 1} is never chosen by the gear rule on engine map {engine.source} "
+                             f"({engine.reference or 'built in'}): check the gear ratios and the map's speed "
+                             "and torque range")
         v, F, P = V[mask], FF[mask], grid.fuel_power_kW[mask]
         v_lo, v_hi = float(v.min()), float(v.max())
         p_map_max = float(P.max())

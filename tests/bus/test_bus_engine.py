@@ -101,3 +101,34 @@ def test_malformed_map_is_an_input_error(tmp_path, monkeypatch):
 
     with pytest.raises(InputError):
         eng.load_engine_map(BusParams())
+
+
+def _broken_copy(tmp_path, has_data, long_lines=None, limits_lines=None):
+    """The data folder's FC_CI60 tables with the fuel map / full-load table cut to their first lines."""
+    if not has_data:
+        pytest.skip("needs the data folder's FC_CI60 tables")
+    src = config.data_dir()
+    (tmp_path / "engines").mkdir()
+    for rel, keep in ((eng.ADVISOR_LONG, long_lines), (eng.ADVISOR_LIMITS, limits_lines), (eng.ADVISOR_JSON, None)):
+        text = (src / rel).read_text()
+        if keep is not None:
+            text = "".join(text.splitlines(keepends=True)[:keep])
+        (tmp_path / rel).write_text(text)
+    return tmp_path
+
+
+@pytest.mark.parametrize("long_lines, limits_lines", [(1, None), (20, None), (None, 1)],
+                         ids=["fuel-map-header-only", "fuel-map-20-lines", "full-load-header-only"])
+def test_truncated_tables_are_one_line_input_errors(tmp_path, monkeypatch, has_data, long_lines, limits_lines):
+    """A new user's broken copies of the data folder (session 8): a header-only fuel map gave an
+    IndexError, one cut to 20 lines a RuntimeError in the gear fit, a header-only full-load table
+    a ValueError: tracebacks. Each is now an InputError naming the map."""
+    from sumo_eacc.bus.model import build_bus_model
+    from sumo_eacc.errors import InputError
+
+    d = _broken_copy(tmp_path, has_data, long_lines, limits_lines)
+    monkeypatch.setenv(config.ENV_VAR, str(d))
+    with pytest.raises(InputError) as exc:
+        build_bus_model(BusParams())
+    msg = str(exc.value)
+    assert "\n" not in msg and "engine map" in msg
