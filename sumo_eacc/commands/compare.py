@@ -67,6 +67,8 @@ def main(args) -> int:
     for line in network_markdown(res["rows"]) + schedule_markdown(res["rows"]):
         print(line)
     for r in res["rows"]:
+        if r.get("needs_attention"):   # the rows sumo-eacc run's summary marks <--
+            print(f"NEEDS ATTENTION {r['controller']}: {r['needs_attention']} (see docs/outputs.md)")
         if r.get("route_note"):
             print(f"WARNING {r['controller']}: {r['route_note']}: no savings computed from this run")
         if (r.get("stalled_s") or 0) > 0:

@@ -10,6 +10,7 @@ from __future__ import annotations
 import sys
 
 from ..errors import InputError
+from ..studies.attention import attention  # noqa: F401 - the one rule, shared with compare
 from ..studies.registry import CONTROLLERS, PEERS, PREDICTIONS, is_peer  # noqa: F401 - the one registry
 
 
@@ -111,37 +112,6 @@ def _route_text(s: dict) -> str:
         return f"completed (arrival {_fmt(s.get('arrival_s'), ' s', 1)})"
     cov = f"{frac * 100:.0f} % covered" if frac is not None else "coverage unknown"
     return f"NOT completed ({cov}" + (f"; {s.get('buses_completed')}/{n} buses completed)" if n > 1 else ")")
-
-
-def attention(s: dict) -> dict[str, str]:
-    """Rows of the summary table that need a look, with the reason (docs/outputs.md)."""
-    flags: dict[str, str] = {}
-    n = lambda k: s.get(k) or 0  # noqa: E731
-    if n("collisions"):
-        flags["collisions"] = "vehicles collided"
-    if n("red_light_violations"):
-        flags["red-light violations"] = "the bus crossed a red light"
-    if s.get("route_completed") is False:
-        flags["route"] = "the run ended before the route did: no savings from this run"
-    if n("stalled_s") > 0:
-        flags["stalled (nothing to wait for)"] = "the bus stood still without a reason"
-    if n("bus_stops_missed"):
-        flags["bus stops served/missed"] = "bus stops were missed"
-    margin = s.get("min_gap_margin_m")
-    if margin is not None and margin < -0.005:   # the MPC may touch d_s exactly (-1e-9 is no violation)
-        flags["min gap margin"] = "closer to the leader than the safe gap d_s"
-    if n("emergency_brakes"):
-        flags["emergency brakes"] = "the safety supervisor had to cut the command"
-    if n("sumo_overrides"):
-        flags["SUMO overrides"] = "SUMO drove differently from the command"
-    fb = (s.get("fallbacks") or {})
-    if fb.get("total"):
-        lv = fb.get("by_level") or {}
-        flags["fallbacks"] = ("the MPC had no usable solution (level 1/2/3: "
-                              f"{lv.get('1', 0)}/{lv.get('2', 0)}/{lv.get('3', 0)} steps)")
-    if n("solver_inaccurate_warnings"):
-        flags["solver warnings"] = "CVXPY reported inaccurate solutions (still checked)"
-    return flags
 
 
 def summary_table(s: dict) -> str:

@@ -8,8 +8,9 @@ Table columns (per controller, fleet totals of its buses)
 ---------------------------------------------------------
 fuel (engine model) g, fuel HBEFA4 g, L/100 km, distance, trip time, stops at red, engine-off
 time, RMS jerk (from the trace: d(accel)/dt of each bus, RMS over all its steps), collisions,
-red-light violations, bus stops missed, emergency brakes, fallbacks, solve ms (median/p95/max),
-route covered (%), stalled time (s), savings % of the engine-model fuel per km against
+red-light violations, bus stops missed, emergency brakes, min gap margin (m, the smallest gap minus
+the safe gap d_s), SUMO overrides, fallbacks, solve ms (median/p95/max), route covered (%), stalled
+time (s), needs attention (the rows ``sumo-eacc run``'s summary marks ``<--``, ``studies.attention``), savings % of the engine-model fuel per km against
 ``--reference`` (``studies.savings.fuel_savings_pct``: only between runs whose every bus completed
 its route; otherwise the cell says ``n/a (<reason>)`` and ``savings_note`` has the reason).
 
@@ -28,6 +29,7 @@ from pathlib import Path
 
 from ..errors import InputError
 from ..provenance import atomic_write, write_json
+from .attention import attention
 from .registry import CONTROLLERS, PEERS  # the one registry of controller names (peers: SUMO drives)
 from .runs import Runner, RunSpec, execute_runs
 from .network import network_columns, schedule_columns, schedule_delays
@@ -50,7 +52,8 @@ def _num(x, nd=1):
     if x is None or (isinstance(x, float) and not math.isfinite(x)):
         return "n/a"
     if isinstance(x, float):
-        return f"{x:.{nd}f}"
+        text = f"{x:.{nd}f}"
+        return text[1:] if text.startswith("-") and not text.strip("-0.") else text   # no "-0.00"
     return str(x)
 
 
@@ -83,6 +86,9 @@ def controller_row(name: str, summary: dict, trace=None) -> dict:
         "red_light_violations": summary.get("red_light_violations"),
         "bus_stops_missed": summary.get("bus_stops_missed"),
         "emergency_brakes": summary.get("emergency_brakes"),
+        "min_gap_margin_m": summary.get("min_gap_margin_m"),
+        "sumo_overrides": summary.get("sumo_overrides"),
+        "needs_attention": "; ".join(attention(summary)),   # "" = nothing; the run summary's <-- rows
         "fallbacks": (summary.get("fallbacks") or {}).get("total"),
         "solve_ms_median": sm.get("median"),
         "solve_ms_p95": sm.get("p95"),
@@ -124,10 +130,13 @@ TABLE_COLUMNS = [
     ("red_light_violations", "red-light viol.", None),
     ("bus_stops_missed", "stops missed", None),
     ("emergency_brakes", "emerg. brakes", None),
+    ("min_gap_margin_m", "min gap margin [m]", 2),
+    ("sumo_overrides", "SUMO overrides", None),
     ("fallbacks", "fallbacks", None),
     ("solve_ms_median", "solve median [ms]", 1),
     ("solve_ms_p95", "solve p95 [ms]", 1),
     ("solve_ms_max", "solve max [ms]", 1),
+    ("needs_attention", "needs attention", None),
 ]
 
 
@@ -235,6 +244,8 @@ def _cell(r: dict, key: str, nd) -> str:
     v = r.get(key)
     if key == "savings_pct" and v is None and r.get("savings_note"):
         return f"n/a ({r['savings_note']})"
+    if key == "needs_attention" and v is not None:
+        return f"<-- {v}" if v else "no"
     if v is None:
         return "n/a"
     return str(v) if nd is None else _num(v, nd)

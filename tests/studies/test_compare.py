@@ -112,6 +112,24 @@ def test_savings_are_per_km_and_only_between_complete_runs():
     assert all(x["savings_pct"] is None and x["savings_note"].startswith("hmpc: ") for x in rows)
 
 
+def test_table_has_safety_columns_and_the_run_summarys_attention_rule():
+    from sumo_eacc.commands.run import attention
+
+    ok = _done(fuel_g=200.0, fuel_hbefa_g=250.0, min_gap_margin_m=-0.001, sumo_overrides=0)
+    bad = _done(fuel_g=180.0, fuel_hbefa_g=240.0, min_gap_margin_m=-1.4, sumo_overrides=3)
+    rows = [compare.controller_row("sumo", ok), compare.controller_row("hmpc", bad)]
+    assert rows[0]["needs_attention"] == "" and attention(ok) == {}
+    assert rows[1]["needs_attention"] == "; ".join(attention(bad)) == "min gap margin; SUMO overrides"
+    assert rows[1]["min_gap_margin_m"] == -1.4 and rows[1]["sumo_overrides"] == 3
+    md = compare.markdown_table(rows)
+    assert "min gap margin [m]" in md and "SUMO overrides" in md and "needs attention" in md
+    assert "| sumo |" in md and " 0.00 |" in md and "-0.00" not in md   # no negative zero
+    assert "| -1.40 | 3 |" in md and "<-- min gap margin; SUMO overrides |" in md and "| no |" in md
+    parsed = {x["controller"]: x for x in csv.DictReader(compare.csv_text(rows, compare.CSV_COLUMNS).splitlines())}
+    assert parsed["hmpc"]["min_gap_margin_m"] == "-1.4" and parsed["hmpc"]["sumo_overrides"] == "3"
+    assert parsed["hmpc"]["needs_attention"] == "min gap margin; SUMO overrides" and parsed["sumo"]["needs_attention"] == ""
+
+
 @pytest.mark.parametrize("argv, needle", [
     (["compare", "paper_corridor", "--controllers", "hmpc,foo", "--out", "X"], "unknown controller 'foo'"),
     (["compare", "no_such_scenario_xyz", "--controllers", "sumo", "--out", "X"], "scenario not found"),
