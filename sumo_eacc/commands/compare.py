@@ -20,7 +20,8 @@ def add_arguments(parser):
     parser.add_argument("--horizon", default=None, help="MPC horizon N (default 8)")
     parser.add_argument("--prediction", default=None, help="lead prediction for the MPCs: pmpc, ftmpc, constant-accel")
     parser.add_argument("--solver", default=None, help="solver for the MPCs (default: fastest exact installed)")
-    parser.add_argument("--reference", default=None, help="controller the savings are relative to (default: the first)")
+    parser.add_argument("--reference", default=None, help="controller the savings are relative to (default: sumo when it is among --controllers, "
+                             "else baseline, else the first)")
     parser.add_argument("--start-stop", default=None, metavar="off|on",
                         help="engine-stop policy of the fuel accounting, the same for every controller "
                              "(default off: an engine that is on idles while standing; see sumo-eacc run --help)")

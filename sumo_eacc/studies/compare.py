@@ -48,6 +48,13 @@ def parse_controllers(text: str) -> list[str]:
     return items
 
 
+def default_reference(controllers: list[str]) -> str:
+    """The controller savings are relative to when none is named: SUMO's own driver ``sumo`` when it
+    is compared (savings then read as what the MPCs save over a human-like driver), else the
+    ``baseline`` MPC, else the first controller."""
+    return next((c for c in ("sumo", "baseline") if c in controllers), controllers[0])
+
+
 def _num(x, nd=1):
     if x is None or (isinstance(x, float) and not math.isfinite(x)):
         return "n/a"
@@ -315,7 +322,7 @@ def run_compare(scenario_arg: str, controllers: list[str], out_dir: Path, horizo
     from ..scenario import load_scenario
 
     scenario = load_scenario(scenario_arg)
-    reference = reference or controllers[0]
+    reference = reference or default_reference(controllers)
     if reference not in controllers:
         raise InputError(f"--reference {reference!r} is not among --controllers {','.join(controllers)}")
     out_dir = Path(out_dir)

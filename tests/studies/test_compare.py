@@ -130,6 +130,29 @@ def test_table_has_safety_columns_and_the_run_summarys_attention_rule():
     assert parsed["hmpc"]["needs_attention"] == "min gap margin; SUMO overrides" and parsed["sumo"]["needs_attention"] == ""
 
 
+def test_default_reference_is_sumo_then_baseline_then_the_first():
+    assert compare.default_reference(["hmpc", "baseline", "sumo", "glosa"]) == "sumo"
+    assert compare.default_reference(["hmpc", "glosa", "baseline"]) == "baseline"
+    assert compare.default_reference(["glosa", "hmpc"]) == "glosa"
+
+
+def test_default_reference_of_a_compare_without_reference(tmp_path):
+    calls = []
+
+    def runner(spec, run_dir):
+        calls.append(spec.name)
+        run_dir.mkdir(parents=True, exist_ok=True)
+        fuel = {"hmpc": 800.0, "baseline": 900.0, "sumo": 1000.0}[spec.name]
+        (run_dir / "summary.json").write_text(json.dumps(_done(fuel_g=fuel, fuel_hbefa_g=fuel)))
+        return 0, ""
+
+    res = compare.run_compare("paper_corridor", ["hmpc", "baseline", "sumo"], tmp_path / "c", runner=runner, workers=1)
+    assert res["reference"] == "sumo" and sorted(calls) == ["baseline", "hmpc", "sumo"]
+    r = {x["controller"]: x for x in res["rows"]}
+    assert r["sumo"]["savings_pct"] == 0.0 and r["hmpc"]["savings_pct"] == pytest.approx(20.0)
+    assert "savings relative to **sumo**" in (tmp_path / "c" / "compare.md").read_text()
+
+
 @pytest.mark.parametrize("argv, needle", [
     (["compare", "paper_corridor", "--controllers", "hmpc,foo", "--out", "X"], "unknown controller 'foo'"),
     (["compare", "no_such_scenario_xyz", "--controllers", "sumo", "--out", "X"], "scenario not found"),
