@@ -104,6 +104,13 @@ def versions(solver_used: str | None = None, with_solvers: bool = True) -> dict:
     return out
 
 
+def versions_line(v: dict) -> str:
+    """``versions()`` in one line for a Markdown result file (sumo-eacc, SUMO, cvxpy, python, git)."""
+    git = v.get("git") or {}
+    return (f"sumo-eacc {v.get('sumo-eacc')}, SUMO {v.get('sumo')}, cvxpy {v.get('cvxpy')}, python {v.get('python')}; "
+            f"git {str(git.get('commit', '?'))[:10]}" + (" (dirty)" if git.get("dirty") else ""))
+
+
 @lru_cache(maxsize=1)
 def code_digest() -> str:
     """Digest of the package's source code (every ``sumo_eacc/**/*.py``): a cached result (a reused

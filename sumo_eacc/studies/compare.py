@@ -28,7 +28,7 @@ import math
 from pathlib import Path
 
 from ..errors import InputError
-from ..provenance import atomic_write, write_json
+from ..provenance import atomic_write, versions, versions_line, write_json
 from .attention import attention
 from .registry import CONTROLLERS, PEERS  # the one registry of controller names (peers: SUMO drives)
 from .runs import Runner, RunSpec, execute_runs
@@ -356,12 +356,14 @@ def run_compare(scenario_arg: str, controllers: list[str], out_dir: Path, horizo
     dnotes = sorted({n for o in outcomes.values() if o.summary for n in [data_note(o.summary)] if n})
     title = scenario.name + (f" ({'; '.join(dnotes)})" if dnotes else "")   # what the runs really used
     files, notes = compare_plots(traces, scenario, out_dir, title) if traces else ([], [])
+    prov = versions(with_solvers=True)   # of this process: reused runs have the same code digest
     md = [f"# {scenario.name}: {', '.join(controllers)}", "",
           f"Scenario `{scenario.source}`; until {until_s if until_s is not None else scenario.until_s:g} s; "
           f"horizon {horizon or 'default (8)'}; seed {seed}; buses {buses or 'of the scenario'}; "
           f"savings relative to **{reference}** "
           "(engine-model fuel per km; HBEFA4 = SUMO's own fuel model on the same trace), computed only "
           "between runs whose every bus completed its route.", "",
+          f"Versions: {versions_line(prov)} (each run's own in its summary.json).", "",
           markdown_table(rows), ""]
     md += decomposition_markdown(rows, reference)
     md += network_markdown(rows) + schedule_markdown(rows)
@@ -387,6 +389,6 @@ def run_compare(scenario_arg: str, controllers: list[str], out_dir: Path, horizo
     result = {"scenario": scenario.name, "controllers": controllers, "reference": reference,
               "horizon": horizon, "until_s": until_s, "seed": seed, "buses": buses, "rows": rows, "failed": failed,
               "runs": {s.name: str(outcomes[s.name].out_dir) for s in specs if s.name in outcomes},
-              "figures": [p.name for p in files], "notes": notes}
+              "figures": [p.name for p in files], "notes": notes, "versions": prov}
     write_json(out_dir / "compare.json", result, default=str)
     return result

@@ -28,7 +28,7 @@ from pathlib import Path
 
 from .registry import MPC_CONTROLLERS, PEERS  # the one registry of controller names
 from ..errors import InputError
-from ..provenance import atomic_write
+from ..provenance import atomic_write, versions_line
 from .network import DELTA_KEYS, t_interval, verdict
 from .sweep.results import read_results
 
@@ -228,10 +228,7 @@ def _header(df, info: dict, out_dir: Path) -> list[str]:
         lines.append(f"- until_s cap: {study['until_s']:g} s")
     v = info.get("versions") or {}
     if v:
-        git = v.get("git") or {}
-        lines.append(f"- versions: sumo-eacc {v.get('sumo-eacc')}, SUMO {v.get('sumo')}, cvxpy {v.get('cvxpy')}, "
-                     f"python {v.get('python')}; git {str(git.get('commit', '?'))[:10]}"
-                     + (" (dirty)" if git.get("dirty") else ""))
+        lines.append(f"- versions: {versions_line(v)}")
     sess = [s for s in info.get("sessions", []) if s.get("finished_unix")]
     if sess and sess[-1].get("runs_per_hour"):
         s = sess[-1]

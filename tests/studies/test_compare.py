@@ -153,6 +153,24 @@ def test_default_reference_of_a_compare_without_reference(tmp_path):
     assert "savings relative to **sumo**" in (tmp_path / "c" / "compare.md").read_text()
 
 
+def test_compare_json_and_md_carry_the_versions(tmp_path):
+    from sumo_eacc.provenance import git_commit
+
+    def runner(spec, run_dir):
+        run_dir.mkdir(parents=True, exist_ok=True)
+        (run_dir / "summary.json").write_text(json.dumps(_done(fuel_g=900.0, fuel_hbefa_g=900.0)))
+        return 0, ""
+
+    compare.run_compare("paper_corridor", ["sumo", "baseline"], tmp_path / "c", runner=runner, workers=1)
+    doc = json.loads((tmp_path / "c" / "compare.json").read_text())
+    v = doc["versions"]
+    assert v["sumo-eacc"] and v["sumo"] and "cvxpy" in v and v["git"] == git_commit()
+    md = (tmp_path / "c" / "compare.md").read_text()
+    assert f"Versions: sumo-eacc {v['sumo-eacc']}, SUMO {v['sumo']}" in md
+    if v["git"]:
+        assert v["git"]["commit"][:10] in md
+
+
 @pytest.mark.parametrize("argv, needle", [
     (["compare", "paper_corridor", "--controllers", "hmpc,foo", "--out", "X"], "unknown controller 'foo'"),
     (["compare", "no_such_scenario_xyz", "--controllers", "sumo", "--out", "X"], "scenario not found"),

@@ -345,3 +345,12 @@ def test_sweep_rows_carry_the_savings_decomposition():
                            "savings_restart_pp")]
     assert got == pytest.approx([1.0, 3.0, 2.0, 5.0, -1.0])
     assert sum(got) == pytest.approx(hm["savings_pct"])
+
+
+def test_results_parquet_carries_the_studys_versions(tmp_path):
+    info = {"versions": {"sumo-eacc": "9.9", "sumo": "1.28.0", "git": {"commit": "abc123", "dirty": False}}}
+    (tmp_path / "study.json").write_text(json.dumps(info))
+    sweep.write_results(pd.DataFrame({"run_id": ["r1"], "fuel_g": [1.0]}), tmp_path)
+    back = sweep.read_results(tmp_path)
+    assert back.attrs["provenance"]["versions"] == info["versions"]
+    assert list(back["run_id"]) == ["r1"] and list(pd.read_csv(tmp_path / "results.csv").columns) == ["run_id", "fuel_g"]

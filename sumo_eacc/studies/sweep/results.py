@@ -141,7 +141,13 @@ def collect_results(study: Study, out_dir: Path):
 
 
 def write_results(df, out_dir: Path) -> dict[str, Path]:
+    """results.parquet and .csv; the parquet carries the study's provenance (study.json's
+    ``versions``: sumo-eacc, SUMO, solvers, git commit) as ``df.attrs["provenance"]`` (pandas keeps
+    attrs in the parquet metadata; ``read_results`` gives them back). The csv has no header block."""
     out_dir = Path(out_dir)
+    info = read_json(out_dir / "study.json") or {}
+    if info.get("versions"):
+        df.attrs["provenance"] = {"versions": info["versions"], "from": "study.json"}
     paths = {}
     for name, writer in (("results.parquet", lambda d, p: d.to_parquet(p, index=False)),
                          ("results.csv", lambda d, p: d.to_csv(p, index=False))):
