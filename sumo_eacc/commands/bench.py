@@ -52,8 +52,31 @@ def _config(args):
         raise InputError("--reference-time-limit-ms must be a number of ms or 'none'") from None
     return BenchConfig(steps=steps, start_s=start, horizons=horizons,
                        formulations=tuple(f for f in str(args.formulations).split(",") if f),
-                       solvers=args.solvers, reference=args.reference, time_limit_ms=tl,
+                       solvers=_solvers("--solvers", args.solvers), reference=_solvers("--reference", args.reference),
+                       time_limit_ms=tl,
                        reference_time_limit_ms=ref_tl)
+
+
+def _solvers(option: str, text: str | None) -> str | None:
+    """Comma-separated solver names checked against the one registry (``studies.registry``), in
+    their canonical spelling; an unknown one (or ``default``, which is no solver) is an InputError."""
+    from ..studies.registry import check_solver
+
+    if text is None:
+        return None
+    names = [n.strip() for n in str(text).split(",") if n.strip()]
+    if not names:
+        raise InputError(f"{option} needs at least one solver name")
+    out = []
+    for n in names:
+        try:
+            canonical = check_solver(n)
+        except InputError as exc:
+            raise InputError(f"{option}: {exc}") from None
+        if canonical is None:
+            raise InputError(f"{option}: name a solver ('default' is the controller's choice, not a solver)")
+        out.append(canonical)
+    return ",".join(dict.fromkeys(out))
 
 
 def main(args) -> int:

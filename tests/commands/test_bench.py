@@ -96,3 +96,25 @@ def test_recording_round_trips_as_json_in_a_private_cache(tmp_path, monkeypatch)
                 assert repr(va) == repr(vb), name
     with pytest.raises(ValueError, match="not an observation type"):
         decode({"__type__": ["os", "system"], "command": "true"})
+
+
+@pytest.mark.parametrize("argv, needle", [
+    (["--solvers", "NOPE"], "--solvers: unknown solver 'NOPE'"),
+    (["--solvers", "DAQP_BNB,NOPE"], "--solvers: unknown solver 'NOPE'"),
+    (["--solvers", "default"], "--solvers: name a solver"),
+    (["--reference", "FOO"], "--reference: unknown solver 'FOO'"),
+])
+def test_unknown_solver_is_one_line_exit_2(argv, needle, capsys, monkeypatch):
+    from sumo_eacc.cli import main
+    from sumo_eacc.studies import bench
+
+    monkeypatch.setattr(bench, "run_bench", lambda *a, **k: pytest.fail("benchmarked despite a bad solver"))
+    assert main(["bench", *argv]) == 2
+    err = capsys.readouterr().err
+    assert needle in err and err.count("\n") == 1
+
+
+def test_solver_names_are_canonical():
+    from sumo_eacc.commands.bench import _solvers
+
+    assert _solvers("--solvers", "daqp_bnb, scip,DAQP_BNB") == "DAQP_BNB,SCIP" and _solvers("--solvers", None) is None
