@@ -23,10 +23,12 @@ def add_arguments(parser):
     parser.add_argument("--prediction", default=None, help=f"lead prediction: {', '.join(PREDICTIONS)} (default pmpc)")
     parser.add_argument("--solver", default=None, help="solver name (default: fastest exact installed)")
     parser.add_argument("--solver-time-limit-ms", default=None, metavar="X",
-                        help="real-time mode with this solver time limit per step (default: deterministic, no limit)")
+                        help="real-time mode with this solver time limit per step (with or without --realtime; "
+                             "default: deterministic, no limit)")
     parser.add_argument("--realtime", action="store_true",
                         help="real-time mode: each step's solve gets 0.85 x the control step (results then depend "
-                             "on the machine and its load; default: deterministic)")
+                             "on the machine and its load, which the run says on the console and in notes.txt; --solver-time-limit-ms X "
+                             "sets another budget; default: deterministic)")
     parser.add_argument("--workers", default="0", metavar="K",
                         help="solve the controllers in K worker processes while SUMO steps in this one (each bus "
                              "pinned to one worker; same numbers for any K, only faster on several cores; "
@@ -199,6 +201,10 @@ def _say_before_start(prep) -> None:
     from ..cosim import sumo_command
 
     r, scenario, out = prep.request, prep.scenario, prep.out_dir
+    if prep.settings is not None and prep.settings.solver_mode == "realtime":
+        from ..studies.runner import realtime_note
+
+        console.say(f"note: {realtime_note(prep.settings)}")
     d = (scenario.vehicles or {}).get(r.bus) if r.bus else None
     if d is not None:
         vclasses = tuple(d.get("vclasses") or (d.get("vclass"),))

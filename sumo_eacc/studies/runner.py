@@ -314,6 +314,17 @@ class MPCFactory:
         self._first = []
 
 
+def realtime_note(settings) -> str:
+    """What real-time mode (``--realtime`` / ``--solver-time-limit-ms``) means for the numbers."""
+    from ..mpc.controller import realtime_budget_ms
+
+    ms = settings.solver_time_limit_ms if settings.solver_time_limit_ms is not None else realtime_budget_ms(settings.dt_s)
+    how = "--solver-time-limit-ms" if settings.solver_time_limit_ms is not None else "--realtime: 0.85 x the step"
+    return (f"real-time mode: every solve stops after {ms:g} ms of wall clock ({how}), so the results depend on "
+            "this machine's speed and load and may differ between runs; without --realtime and "
+            "--solver-time-limit-ms runs are deterministic")
+
+
 def prepare(request: RunRequest) -> PreparedRun:
     """Load the scenario (and its variant), resolve the accounting, build the controllers."""
     from ..scenario import load_scenario
@@ -334,6 +345,8 @@ def prepare(request: RunRequest) -> PreparedRun:
         if request.spat is not None:
             overrides["spat"] = request.spat
     factory, settings = controller_factory(request, overrides, bus_params=request.bus_params)
+    if settings is not None and settings.solver_mode == "realtime":   # said first, in notes.txt too
+        scenario = dataclasses.replace(scenario, notes=(realtime_note(settings),) + tuple(scenario.notes))
     h = settings.horizon if settings is not None else 0
     out = request.out_dir if request.out_dir is not None else Path("out") / f"{scenario.name}-{request.controller}-N{h}"
     blocker = next((q for q in (out, *out.parents) if q.exists()), None)

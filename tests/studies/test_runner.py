@@ -80,3 +80,17 @@ def test_a_sweep_run_request_selects_buses_like_run(tmp_path):
     assert r.bus == "bus0" and not r.buses_all
     assert r.variant["dwell_s"] == 15.0 and r.variant_dir == tmp_path / "variants" / "abc"
     assert r.out_dir == Path(tmp_path / "tmp") and r.run_config["sweep"]["run_id"] == "abc"
+
+
+@pytest.mark.parametrize("kw, says", [({}, None), ({"realtime": True}, "after 170 ms"),
+                                      ({"solver_time_limit_ms": "50"}, "after 50 ms"),
+                                      ({"realtime": True, "solver_time_limit_ms": "50"}, "after 50 ms")])
+def test_realtime_mode_is_announced_in_the_runs_notes(kw, says):
+    from sumo_eacc.studies.runner import prepare
+
+    prep = prepare(RunRequest("paper_corridor", controller="baseline", **kw))
+    notes = [n for n in prep.scenario.notes if n.startswith("real-time mode")]
+    if says is None:
+        assert notes == [] and prep.settings.solver_mode == "deterministic"
+    else:
+        assert len(notes) == 1 and says in notes[0] and "depend on this machine's speed" in notes[0]
