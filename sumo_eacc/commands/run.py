@@ -112,7 +112,9 @@ def _route_text(s: dict) -> str:
         return "n/a"
     if done:
         return f"completed (arrival {_fmt(s.get('arrival_s'), ' s', 1)})"
-    cov = f"{frac * 100:.0f} % covered" if frac is not None else "coverage unknown"
+    from ..cosim.liveness import coverage_pct
+
+    cov = f"{coverage_pct(frac)} covered" if frac is not None else "coverage unknown"
     return f"NOT completed ({cov}" + (f"; {s.get('buses_completed')}/{n} buses completed)" if n > 1 else ")")
 
 

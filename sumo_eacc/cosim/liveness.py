@@ -238,6 +238,13 @@ def fleet_route(per_bus: list[dict]) -> dict:
             "stalled_episodes": sum(int(b.get("stalled_episodes") or 0) for b in per_bus)}
 
 
+def coverage_pct(frac: float) -> str:
+    """A route fraction as a percentage for people, floored to 0.1 % ("99.9 %" for 0.9994, "62 %"
+    for 0.62): a route not completed never reads as 100 %."""
+    pct = math.floor(float(frac) * 1000.0 + 1e-6) / 10.0   # the 1e-6: 0.29 * 1000 = 289.99999999999994
+    return f"{pct:g} %"
+
+
 def warnings(summary: dict) -> list[str]:
     """One line per bus that did not complete its route or stalled (the run command prints them)."""
     out = []
@@ -245,7 +252,7 @@ def warnings(summary: dict) -> list[str]:
         vid = b.get("vehicle_id", "?")
         if b.get("route_completed") is False:
             frac = b.get("route_fraction")
-            cov = f"{frac * 100:.0f} % of its route covered" if frac is not None else "route coverage unknown"
+            cov = f"{coverage_pct(frac)} of its route covered" if frac is not None else "route coverage unknown"
             how = {"removed": "removed from the simulation", "running": "still driving when the run ended",
                    "arrived": "teleported on the way"}.get(b.get("route_end"), "did not arrive")
             out.append(f"WARNING {vid} did not complete its route: {cov} ({how})")

@@ -56,8 +56,10 @@ def savings_per_km_pct(ref_fuel_g, ref_distance_km, fuel_g, distance_km) -> floa
 
 
 def _cov(frac) -> str:
+    from ..cosim.liveness import coverage_pct   # floored: a route not completed never reads 100 %
+
     frac = _num(frac)
-    return f"{frac * 100:.0f} % covered" if frac is not None else "coverage unknown"
+    return f"{coverage_pct(frac)} covered" if frac is not None else "coverage unknown"
 
 
 def incomplete_reason(summary: dict | None) -> str | None:

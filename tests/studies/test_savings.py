@@ -90,3 +90,14 @@ def test_decomposition_of_a_synthetic_pair_with_a_known_answer():
     assert d["pp"]["total_g"] == pytest.approx(18.0)
     short = _run(280.0, 0.37, done=False, frac=0.62, fuel_parts_g=parts(280.0, 0, 0, 0, 0))
     assert decompose(base, short, other_name="hmpc")["savings_pct"] is None
+
+
+def test_coverage_is_floored_to_a_tenth_never_rounded_up_to_100():
+    from sumo_eacc.cosim.liveness import coverage_pct, warnings
+
+    assert coverage_pct(0.9994) == "99.9 %" and coverage_pct(0.99999) == "99.9 %" and coverage_pct(1.0) == "100 %"
+    assert coverage_pct(0.62) == "62 %" and coverage_pct(0.29) == "29 %" and coverage_pct(0.0366) == "3.6 %"
+    bus = {"vehicle_id": "bus_245:0.0", "route_completed": False, "route_fraction": 0.9994, "route_end": "running"}
+    assert warnings({"buses": [bus]}) == ["WARNING bus_245:0.0 did not complete its route: 99.9 % of its route "
+                                          "covered (still driving when the run ended)"]
+    assert incomplete_reason({"buses": [bus]}).startswith("bus_245:0.0 did not complete its route (99.9 % covered")
