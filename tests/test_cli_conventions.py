@@ -148,6 +148,15 @@ def test_summary_table_flags_what_needs_attention():
     assert "level 1/2/3: 3/1/0" in table and "needs attention: 5 row(s)" in table
 
 
+def test_summary_table_has_no_negative_zero():
+    from sumo_eacc.commands.run import summary_table
+
+    table = summary_table({"n_buses": 1, "min_gap_margin_m": -0.001, "engine_off_time_s": -0.01, "route_completed": True})
+    assert "-0.00" not in table and "-0.0 " not in table
+    assert [ln for ln in table.splitlines() if ln.startswith("min gap margin")][0].endswith(" 0.00 m")
+    assert "-1.40 m" in summary_table({"min_gap_margin_m": -1.4})
+
+
 @pytest.mark.sumo
 def test_bus_that_is_not_a_bus_is_warned_with_the_mass(tmp_path):
     r = cli("run", CORRIDOR / "paper_corridor.sumocfg", "--controller", "sumo", "--bus", "oncoming", "--until", "15",

@@ -101,7 +101,10 @@ def _fmt(v, unit="", nd=2):
     if v is None:
         return "n/a"
     if isinstance(v, float):
-        return f"{v:.{nd}f}{unit}"
+        text = f"{v:.{nd}f}"
+        if text.startswith("-") and not text.strip("-0."):   # -0.001 -> "0.00", not "-0.00"
+            text = text[1:]
+        return f"{text}{unit}"
     return f"{v}{unit}"
 
 

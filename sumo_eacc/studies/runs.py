@@ -25,6 +25,16 @@ from ..provenance import write_json
 from .registry import PEERS
 
 
+def done_text(s: dict) -> str:
+    """The progress line's numbers of a finished run: fuel 0.1 g, trip 0.1 s, solve median 0.1 ms
+    (n/a without a solver: the SUMO peers)."""
+    def f(v, unit):
+        return "n/a" if not isinstance(v, (int, float)) else f"{v:.1f}{unit}"
+
+    return (f"fuel {f(s.get('fuel_g'), ' g')}, trip {f(s.get('trip_time_s'), ' s')}, "
+            f"solve median {f((s.get('solve_ms') or {}).get('median'), ' ms')}")
+
+
 @dataclass(frozen=True)
 class RunSpec:
     """One ``sumo-eacc run`` invocation."""
@@ -209,8 +219,7 @@ class _Execution:
                                      "cpu_s": None if cpu is None else round(cpu, 2)})
         self.outcomes[spec.name] = RunOutcome(spec, d, "done", wall, summary=read_summary(d))
         s = self.outcomes[spec.name].summary
-        self.log(f"  [{n}/{len(self.todo)}] done {spec.name} in {wall:.0f} s: fuel {s.get('fuel_g')} g, "
-                 f"trip {s.get('trip_time_s')} s, solve median {(s.get('solve_ms') or {}).get('median')} ms")
+        self.log(f"  [{n}/{len(self.todo)}] done {spec.name} in {wall:.0f} s: {done_text(s)}")
 
     def beat(self, heartbeat_s: float) -> None:
         while not self.stop.wait(heartbeat_s):

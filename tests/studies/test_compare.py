@@ -171,6 +171,14 @@ def test_compare_json_and_md_carry_the_versions(tmp_path):
         assert v["git"]["commit"][:10] in md
 
 
+def test_progress_line_is_rounded_and_says_na():
+    from sumo_eacc.studies.runs import done_text
+
+    assert done_text({"fuel_g": 2112.9849, "trip_time_s": 331.6, "solve_ms": {"median": 14.447743}}) == \
+        "fuel 2113.0 g, trip 331.6 s, solve median 14.4 ms"
+    assert done_text({"fuel_g": 1048.9, "trip_time_s": 286.8, "solve_ms": {"median": None}}).endswith("solve median n/a")
+
+
 @pytest.mark.parametrize("argv, needle", [
     (["compare", "paper_corridor", "--controllers", "hmpc,foo", "--out", "X"], "unknown controller 'foo'"),
     (["compare", "no_such_scenario_xyz", "--controllers", "sumo", "--out", "X"], "scenario not found"),
