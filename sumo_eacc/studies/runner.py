@@ -139,11 +139,9 @@ class RunRequest:
             raise InputError(f"unknown controller {self.controller!r}; choose from {', '.join(registry.CONTROLLERS)}")
         set_("controller", ctrl)
         lo, hi = registry.HORIZON_RANGE
-        h = number("--horizon", self.horizon, int, lo=1)
+        h = number("--horizon", self.horizon, int, lo=lo)   # one message below the range: "must be >= 2"
         if h is not None and h > hi:
             raise InputError(f"--horizon {h} is absurd (max {hi} steps = {hi * 0.2:g} s)")
-        if h is not None and h < lo:
-            raise InputError(f"--horizon must be at least {lo}, got {h}")
         set_("horizon", h)
         if self.prediction is not None and self.prediction not in registry.PREDICTIONS:
             raise InputError(f"unknown prediction {self.prediction!r}; choose from {', '.join(registry.PREDICTIONS)}")

@@ -44,6 +44,8 @@ def test_text_and_values_give_the_same_request():
     ({"mass_kg": 1_500}, f"--mass-kg must be >= {BusParams._LIMITS['mass_kg'][0]:g}, got 1500"),
     ({"horizon": 100}, "absurd"),
     ({"horizon": 8.5}, "integer"),
+    ({"horizon": 0}, "--horizon must be >= 2, got 0"),   # one message below the range, 0 or 1
+    ({"horizon": 1}, "--horizon must be >= 2, got 1"),
     ({"controller": "sumo", "horizon": 8}, "no meaning for the 'sumo' peer"),
     ({"controller": "baseline", "spat": "current"}, "--spat applies to the hmpc controller only"),
     ({"spat": "some"}, "--spat must be 'full' or 'current'"),
