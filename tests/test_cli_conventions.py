@@ -200,3 +200,15 @@ def test_paper_caveat_and_data_note():
     assert "lead: a SUMO car" in summary_table(no_data).splitlines()[0]
     lines = caveats({"runs": {"a": {"data_note": note}}}, quick=False, until=None)
     assert lines == [f"CAVEAT: {note} (no data folder): NOT comparable with the paper"]
+
+
+def test_run_help_says_the_default_buses_as_they_are():
+    from sumo_eacc.cli import build_parser
+    from sumo_eacc.scenario import load_scenario
+
+    run = build_parser()._subparsers._group_actions[0].choices["run"]
+    text = " ".join(run.format_help().split())
+    assert "default: the scenario's [bus] ids; for a bare .sumocfg, the first vehicle of vClass bus to depart" in text
+    assert load_scenario("city_grid").bus_ids == ("bus0", "bus1", "bus2")   # all of [bus] ids, not the first
+    cfg = load_scenario("networks/city_grid/city_grid.sumocfg")
+    assert cfg.bus_ids == ("bus0",) and any("first vehicle of vClass bus to depart" in n for n in cfg.notes)

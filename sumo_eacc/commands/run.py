@@ -49,7 +49,8 @@ def add_arguments(parser):
     parser.add_argument("--until", default=None, metavar="S", help="simulation end time in s (default: scenario)")
     grp = parser.add_mutually_exclusive_group()
     grp.add_argument("--bus", default=None, metavar="ID",
-                     help="control this vehicle, or this flow's first bus (default: the first bus to depart)")
+                     help="control this vehicle, or this flow's first bus (default: the scenario's [bus] ids; for a bare "
+                          ".sumocfg, the first vehicle of vClass bus to depart)")
     grp.add_argument("--buses", default=None, metavar="all|line:ID[,ID]",
                      help="'all': control every vehicle of vClass bus; 'line:ID,..': every bus of these lines")
     parser.add_argument("--out", default=None, metavar="DIR", help="output folder")
