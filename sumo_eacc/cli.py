@@ -118,6 +118,26 @@ def _split_passthrough(argv: list[str]) -> tuple[list[str], list[str] | None]:
     return argv[:i], argv[i + 1:]
 
 
+def _option_of_path(parser, args, filename) -> str | None:
+    """The option (``--out DIR``) or argument whose path is ``filename``, holds it or lies under it,
+    to name it in the error of an unreadable or unwritable path; None when no option gave that path."""
+    from pathlib import Path
+
+    if not filename:
+        return None
+    target = Path(str(filename)).absolute()
+    sub = parser._subparsers._group_actions[0].choices.get(args.command) if parser._subparsers else None
+    for action in (sub._actions if sub is not None else []):
+        value = getattr(args, action.dest, None)
+        if not isinstance(value, str) or not value or action.dest == "command":
+            continue
+        p = Path(value).absolute()
+        if p == target or p in target.parents or target in p.parents:   # a file in it, or a folder on its way
+            name = action.option_strings[-1] if action.option_strings else action.metavar or action.dest.upper()
+            return f"{name} {value}"
+    return None
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     argv, trailing = _split_passthrough(argv)
@@ -140,8 +160,10 @@ def main(argv: list[str] | None = None) -> int:
     except BrokenPipeError:  # `sumo-eacc ... | head`: the reader left; nothing to report
         return 0
     except OSError as exc:  # unreadable/unwritable paths (a file where a folder must be, disk full, ...)
-        where = f": {exc.filename}" if exc.filename else ""
-        print(f"sumo-eacc {args.command}: error: {' '.join(str(exc.strerror or exc).split())}{where}", file=sys.stderr)
+        option = _option_of_path(parser, args, exc.filename)
+        where = f": {exc.filename}" if exc.filename and not (option and option.endswith(f" {exc.filename}")) else ""
+        print(f"sumo-eacc {args.command}: error: {option + ': ' if option else ''}"
+              f"{' '.join(str(exc.strerror or exc).split())}{where}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print(f"sumo-eacc {args.command}: interrupted; complete results only were kept", file=sys.stderr)

@@ -212,3 +212,16 @@ def test_run_help_says_the_default_buses_as_they_are():
     assert load_scenario("city_grid").bus_ids == ("bus0", "bus1", "bus2")   # all of [bus] ids, not the first
     cfg = load_scenario("networks/city_grid/city_grid.sumocfg")
     assert cfg.bus_ids == ("bus0",) and any("first vehicle of vClass bus to depart" in n for n in cfg.notes)
+
+
+def test_an_unwritable_out_names_the_option(capsys):
+    from sumo_eacc.cli import _option_of_path, build_parser, main
+
+    assert main(["compare", "paper_corridor", "--controllers", "sumo", "--until", "5", "--out", "/proc/forbidden"]) == 2
+    err = capsys.readouterr().err
+    assert err == "sumo-eacc compare: error: --out /proc/forbidden: No such file or directory\n"
+    parser = build_parser()
+    args = parser.parse_args(["sweep", "s.toml", "--out", "/proc/forbidden/x"])
+    assert _option_of_path(parser, args, "/proc/forbidden") == "--out /proc/forbidden/x"
+    assert _option_of_path(parser, args, "/proc/forbidden/x/runs/r1/run.json") == "--out /proc/forbidden/x"
+    assert _option_of_path(parser, args, "/somewhere/else") is None and _option_of_path(parser, args, None) is None

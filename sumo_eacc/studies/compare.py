@@ -326,6 +326,7 @@ def run_compare(scenario_arg: str, controllers: list[str], out_dir: Path, horizo
     if reference not in controllers:
         raise InputError(f"--reference {reference!r} is not among --controllers {','.join(controllers)}")
     out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)   # the input is valid: an unwritable folder fails now, not in a run
     specs = []
     for c in controllers:
         mpc = c not in PEERS
