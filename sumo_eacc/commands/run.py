@@ -72,8 +72,8 @@ def add_arguments(parser):
     parser.add_argument("--sumo-output", default=None, metavar="fcd,emission,tripinfo",
                         help="also write SUMO's own outputs of all vehicles into the run folder "
                              "(fcd.parquet, emission.parquet, tripinfo.parquet; 'all' = the three)")
-    parser.add_argument("--sumo-output-format", default="parquet", metavar="parquet|csv|xml",
-                        help="file format of --sumo-output (default parquet)")
+    parser.add_argument("--sumo-output-format", default=None, metavar="parquet|csv|xml",
+                        help="file format of --sumo-output (default parquet; refused without --sumo-output)")
     parser.add_argument("--network", default="on", metavar="on|off",
                         help="network totals of all vehicles in summary.json (network.*: HBEFA4 fuel and CO2, "
                              "non-bus trips, travel time, time loss) from SUMO's tripinfo with the emissions "

@@ -106,7 +106,7 @@ class RunRequest:
     begin_s: float | None = None
     sumo_args: tuple[str, ...] = ()        # SUMO option tokens (``cosim.sumo_command.split_sumo_args``)
     sumo_outputs: tuple[str, ...] | str | None = ()   # "fcd,emission,tripinfo" | "all" | kinds
-    sumo_output_format: str = "parquet"
+    sumo_output_format: str | None = None   # None: parquet; a format without sumo_outputs is an error
     gui: bool = False
     start_stop: str | None = None
     fuel_cutoff: float | str | None = None
@@ -207,6 +207,9 @@ class RunRequest:
         fmt = str(self.sumo_output_format or "parquet").lower()
         if fmt not in sc.OUTPUT_FORMATS:
             raise InputError(f"--sumo-output-format must be one of {', '.join(sc.OUTPUT_FORMATS)}, got {fmt!r}")
+        if self.sumo_output_format is not None and not outputs:
+            raise InputError(f"--sumo-output-format {fmt} needs --sumo-output fcd,emission,tripinfo (or all): "
+                             "without it SUMO writes none of its own outputs")
         object.__setattr__(self, "sumo_output_format", fmt)
         if self.gui:
             sc.check_display()

@@ -119,6 +119,7 @@ def test_outputs_parse():
     (["--sumo-args", "'unclosed"], "--sumo-args"),
     (["--sumo-output", "lanes"], "unknown output"),
     (["--sumo-output-format", "xlsx"], "--sumo-output-format"),
+    (["--sumo-output-format", "xml"], "--sumo-output-format xml needs --sumo-output"),   # no silent no-op
     (["--begin", "50", "--until", "40"], "before --until"),
     (["--begin", "x"], "--begin must be a number"),
     (["--begin", "5", "--until", "40"], "bus bus departs at 3 s, before the begin"),
