@@ -393,12 +393,15 @@ def run_one(request: RunRequest, before_start: Callable[[PreparedRun], None] | N
     prep = prepare(request)
     if before_start is not None:
         before_start(prep)
+    fresh = prep.out_dir is not None and not Path(prep.out_dir).exists()
     try:
         sim = run_simulation(prep.scenario, prep.factory, run_options(prep, **extra))
     except BaseException:   # an interrupted or failed run leaves no half-written network tripinfo
         from ..cosim.sumo_command import drop_network_file
 
         drop_network_file(prep.out_dir)
+        if fresh and Path(prep.out_dir).is_dir() and not any(Path(prep.out_dir).iterdir()):
+            Path(prep.out_dir).rmdir()   # nor the empty folder SUMO's outputs needed
         raise
     drop_stale(prep.out_dir, sim.files)
     return RunResult(prep, sim)
