@@ -315,11 +315,11 @@ class CoSimulation:
         wall = time.perf_counter() - self.wall0
         files: dict = {}
         if opt.out_dir is not None:
-            notes_text = "\n".join(notes) + ("\n" if notes else "")
             sumo_files = self.scmd.finish_outputs()   # SUMO's own outputs (closed with SUMO), before summary.json
             summary["network"] = network.network_summary(self.scmd.network_file, getattr(self, "vtypes", {}),
-                                                         config["sumo_settings"])
+                                                         config["sumo_settings"], notes)
             self.scmd.discard_network_file()
+            notes_text = "\n".join(notes) + ("\n" if notes else "")
             files = record.write_results(Path(opt.out_dir), trace, summary, opt.trace_format,
                                          extra={"notes.txt": notes_text} if notes else None)
             files.update(sumo_files)

@@ -129,13 +129,21 @@ def summarize_tripinfo(trips: pd.DataFrame, vclass_of_type: dict[str, str]) -> d
     }
 
 
-def network_summary(path: Path | None, vtypes: dict[str, tuple[str, str]], settings: dict) -> dict | None:
+def network_summary(path: Path | None, vtypes: dict[str, tuple[str, str]], settings: dict,
+                    notes: list[str] | None = None) -> dict | None:
     """``summary["network"]`` of a run: the totals from SUMO's tripinfo file at ``path`` (None when
-    the run has none), with where they come from. ``vtypes``: vType -> (vClass, emission class)
-    read from SUMO; ``settings``: the run's ``config.sumo_settings``."""
+    the run has none, or when SUMO left it empty or unreadable: then a line in ``notes``), with
+    where they come from. ``vtypes``: vType -> (vClass, emission class) read from SUMO;
+    ``settings``: the run's ``config.sumo_settings``."""
     if path is None or not Path(path).is_file():
         return None
-    trips = read_tripinfo(path)
+    try:
+        trips = read_tripinfo(path)
+    except Exception as exc:  # noqa: BLE001 - SUMO's file (e.g. 0 bytes when no trip ended): never lose the run
+        if notes is not None:
+            notes.append(f"no network totals: SUMO's tripinfo {Path(path).name} is empty or unreadable "
+                         f"({type(exc).__name__}); summary.json has network: null")
+        return None
     out = summarize_tripinfo(trips, {t: c for t, (c, _) in vtypes.items()})
     used = set(trips["vType"])
     dev = settings.get("device.emissions.probability") or {}

@@ -143,3 +143,14 @@ def test_run_has_network_totals_by_default_and_they_change_nothing_else(tmp_path
     pd.testing.assert_frame_equal(tr, pd.read_parquet(off / "trace.parquet"))
     assert [b["stop_times"] for b in s["buses"]] == [b["stop_times"] for b in s_off["buses"]]
     assert s["buses"][0]["stop_times"][0]["stop_id"] == "L1_S1"
+
+
+def test_an_empty_tripinfo_is_a_note_not_a_crash(tmp_path):
+    """SUMO left a 0-byte tripinfo.parquet (tools/game/DRT_demo.sumocfg, no trip ended): the run
+    crashed in pyarrow. Now the run keeps its results, network is null and a note says why."""
+    f = tmp_path / ".network-tripinfo.parquet"
+    f.write_bytes(b"")
+    notes: list[str] = []
+    assert network.network_summary(f, {}, {}, notes) is None
+    assert len(notes) == 1 and "empty or unreadable" in notes[0]
+    assert network.network_summary(tmp_path / "none.parquet", {}, {}, notes) is None and len(notes) == 1
