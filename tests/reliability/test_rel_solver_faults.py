@@ -76,8 +76,20 @@ def _safe(tr, settings, tol=GAP_TOL_M):
     return float(np.nanmin(A["gap"] - need))
 
 
-def test_forced_infeasible_instance_ends_in_the_safe_stop(ctrl):
-    """Leader 2 m ahead at standstill, bus at 10 m/s: d ≥ d_min + h_s·v cannot hold."""
+def test_unkeepable_gap_is_relieved_and_braked_for(ctrl):
+    """Leader 2 m ahead at standstill, bus at 10 m/s: d ≥ d_min + h_s·v cannot hold from the
+    measured state. Since the gap relief (1b61433, issue 20) the MPC plans with the gap relaxed by
+    what no plan can keep, and brakes at least as hard as the level-3 safe stop would."""
+    cmd = ctrl.step(_obs(leader=LeaderObs("lead", 2.0, 0.0)))
+    assert ctrl.last_result.usable and cmd.fallback_level == 0
+    s = ctrl.settings
+    assert cmd.speed_mps <= 10.0 - s.comfort_decel_mps2 * s.dt_s + 1e-9 and cmd.brake_N > 0
+
+
+def test_forced_infeasible_instance_ends_in_the_safe_stop(ctrl, monkeypatch):
+    """The same situation without the gap relief (the hard gap as before 1b61433): infeasible, and
+    the controller ends in the counted level-3 safe stop."""
+    monkeypatch.setattr(ctrl, "_gap_relief", lambda *a, **kw: None)
     cmd = ctrl.step(_obs(leader=LeaderObs("lead", 2.0, 0.0)))
     assert ctrl.last_result.group == solvers.INFEASIBLE and not ctrl.last_result.usable
     assert cmd.fallback_level == 3 and cmd.status == "fallback3:infeasible"
