@@ -119,8 +119,10 @@ class SpatReader:
                   and signal_class(logic.phases[phase].state[link]) == cls_now)
         if not ok:
             # state set directly via TraCI (program "online") or inconsistent: only "now" is known
-            res = (tuple(w for w in (SignalWindow(0.0, max(0.0, next_in), cls_now),
-                                     SignalWindow(max(0.0, next_in), horizon_s, "R"))
+            # (the state reported now holds until the next step at least: see the actuated case)
+            now_ends = max(self._step_s(), next_in)
+            res = (tuple(w for w in (SignalWindow(0.0, now_ends, cls_now),
+                                     SignalWindow(now_ends, horizon_s, "R"))
                          if w.end_s > w.start_s), False, float("nan"))
         else:
             # windows relative to the phase's scheduled switch are valid for the whole phase

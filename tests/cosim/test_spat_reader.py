@@ -233,3 +233,17 @@ def test_an_actuated_phase_deciding_now_holds_for_the_next_step():
     assert not la.exact and la.current_state == "G"
     assert la.windows[0] == SignalWindow(0.0, pytest.approx(0.2), "G")
     assert la.green_latest_end_s == pytest.approx(50.0)
+
+    # the same when the program does not match the state SUMO reports (only "now" is known):
+    # Berlin cluster_1827996421 link 5 was read red from now at each whole second
+    tr2 = fake(state="r")
+    tr2.simulation = SimpleNamespace(getDeltaT=lambda: 0.2)
+    tr2.trafficlight.next_switch = 1.0
+    (lb,) = SpatReader(tr2).lights_ahead("bus", 1.0)
+    assert lb.current_state == "R" and lb.windows[0] == SignalWindow(0.0, pytest.approx(0.2), "R")
+    tr3 = fake(state="g")
+    tr3.simulation = SimpleNamespace(getDeltaT=lambda: 0.2)
+    tr3.trafficlight.phases[0].state = "rr"      # inconsistent with the reported green
+    tr3.trafficlight.next_switch = 1.0
+    (lc,) = SpatReader(tr3).lights_ahead("bus", 1.0)
+    assert lc.current_state == "G" and lc.windows[0] == SignalWindow(0.0, pytest.approx(0.2), "G")
