@@ -35,7 +35,6 @@ class SpatReader:
     def __init__(self, traci_like: Any = None, horizon_s: float = 300.0):
         self.traci = traci_like
         self.horizon_s = horizon_s
-        self._dt: float | None = None
         self._logics: dict[tuple[str, str], _Logic] = {}
         self._dyn: dict[str, tuple] = {}  # tls -> (now, program, phase, next_switch, spent)
         self._wins: dict[tuple, tuple[tuple[SignalWindow, ...], bool]] = {}
@@ -87,15 +86,6 @@ class SpatReader:
         self._dyn[tls] = d
         return d
 
-    def _step_s(self) -> float:
-        """SUMO's step length (read once; 0.2 s, the project's step, for a stand-in without it)."""
-        if self._dt is None:
-            try:
-                self._dt = float(self.traci.simulation.getDeltaT())
-            except AttributeError:
-                self._dt = 0.2
-        return self._dt
-
     def _windows(self, tls: str, link: int, state_now: str, now_s: float,
                  horizon_s: float) -> tuple[tuple[SignalWindow, ...], bool, float]:
         if self._wins_time != now_s:
@@ -119,22 +109,13 @@ class SpatReader:
                   and signal_class(logic.phases[phase].state[link]) == cls_now)
         if not ok:
             # state set directly via TraCI (program "online") or inconsistent: only "now" is known
-            # (the state reported now holds until the next step at least: see the actuated case)
-            now_ends = max(self._step_s(), next_in)
-            res = (tuple(w for w in (SignalWindow(0.0, now_ends, cls_now),
-                                     SignalWindow(now_ends, horizon_s, "R"))
+            res = (tuple(w for w in (SignalWindow(0.0, max(0.0, next_in), cls_now),
+                                     SignalWindow(max(0.0, next_in), horizon_s, "R"))
                          if w.end_s > w.start_s), False, float("nan"))
         else:
             # windows relative to the phase's scheduled switch are valid for the whole phase
             # (fixed time) or until SUMO reschedules (actuated): cache them in absolute time and
             # shift; computed to horizon past the switch, so coverage >= horizon from any now.
-            if logic.actuated and next_in < self._step_s():
-                # the next switch is now: SUMO decides at the start of the next step whether to
-                # extend the phase, so the state reported now holds for that step (read as ending
-                # now, an actuated green was red from now: a bus 1.7 m before a green line at
-                # 12.5 m/s got a red stop it could not make -- a level-3 fallback at each whole
-                # second such a light decided; Berlin --buses all, 2400 s)
-                next_in = self._step_s()
             tin = None
             if logic.actuated and tls in self._switched:
                 # getSpentDuration ignores the offset until the first switch (it counts from t=0,

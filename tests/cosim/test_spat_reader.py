@@ -214,36 +214,3 @@ def test_functional_entry_point():
     (la,) = lights_ahead(tr, "bus", 0.0, max_distance_m=500.0)
     assert la.tls_id == "J"
     assert len(lights_ahead(tr, "bus", 0.2, max_distance_m=6000.0)) == 2
-
-
-def test_an_actuated_phase_deciding_now_holds_for_the_next_step():
-    """Berlin --buses all: an actuated green whose next switch is now (SUMO decides at the start of
-    the next step whether to extend it) was read as red from now; a bus 1.7 m before the green line
-    at 12.5 m/s got a red stop it could not make (level-3 fallbacks at whole seconds). The state
-    reported now holds for one step."""
-    tr = fake()
-    tl = tr.trafficlight
-    tl.phases = [SimpleNamespace(state="Gr", duration=30.0, minDur=5.0, maxDur=50.0, next=()),
-                 SimpleNamespace(state="yr", duration=3.0, minDur=3.0, maxDur=3.0, next=()),
-                 SimpleNamespace(state="rG", duration=27.0, minDur=5.0, maxDur=50.0, next=())]
-    tl.getAllProgramLogics = lambda tls: [SimpleNamespace(programID="p", type=3, phases=tl.phases)]
-    tr.simulation = SimpleNamespace(getDeltaT=lambda: 0.2)
-    tl.next_switch = 20.0                      # now: the phase has run its minDur, SUMO decides
-    (la,) = SpatReader(tr).lights_ahead("bus", 20.0, max_distance_m=1000.0)
-    assert not la.exact and la.current_state == "G"
-    assert la.windows[0] == SignalWindow(0.0, pytest.approx(0.2), "G")
-    assert la.green_latest_end_s == pytest.approx(50.0)
-
-    # the same when the program does not match the state SUMO reports (only "now" is known):
-    # Berlin cluster_1827996421 link 5 was read red from now at each whole second
-    tr2 = fake(state="r")
-    tr2.simulation = SimpleNamespace(getDeltaT=lambda: 0.2)
-    tr2.trafficlight.next_switch = 1.0
-    (lb,) = SpatReader(tr2).lights_ahead("bus", 1.0)
-    assert lb.current_state == "R" and lb.windows[0] == SignalWindow(0.0, pytest.approx(0.2), "R")
-    tr3 = fake(state="g")
-    tr3.simulation = SimpleNamespace(getDeltaT=lambda: 0.2)
-    tr3.trafficlight.phases[0].state = "rr"      # inconsistent with the reported green
-    tr3.trafficlight.next_switch = 1.0
-    (lc,) = SpatReader(tr3).lights_ahead("bus", 1.0)
-    assert lc.current_state == "G" and lc.windows[0] == SignalWindow(0.0, pytest.approx(0.2), "G")
