@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 
 from ..cosim.network import TABLE_KEYS
+from .savings import _num
 
 #: the paired differences the sweep report shows (network keys), with their labels
 DELTA_KEYS = (("nonbus_travel_time_s_mean", "non-bus travel time [s]"),
@@ -32,14 +33,6 @@ def network_columns(summary: dict | None) -> dict:
     """``network.<key>`` for the table keys of ``cosim.network`` (None where the run has none)."""
     net = (summary or {}).get("network") or {}
     return {f"network.{k}": net.get(k) for k in TABLE_KEYS}
-
-
-def _num(x) -> float | None:
-    try:
-        x = float(x)
-    except (TypeError, ValueError):
-        return None
-    return x if math.isfinite(x) else None
 
 
 def _keyed(stops: list[dict]) -> dict:
