@@ -11,7 +11,7 @@ Liveness columns (``cosim.liveness``): ``route_length_m`` and ``stops_planned`` 
 read at departure), ``stop_distance_m`` (front to the next stop's serving point, <= 0 inside it),
 ``ev_arrived`` (1 on a bus's last row when it left by arriving at the end of its route).
 Junctions (``cosim.junction``): ``junction_stop_m`` (front to where the bus must halt for a foe
-in a conflict area or a blocked exit; NaN: none) and ``junction_reason`` (``foe``/``exit``).
+in a conflict area or a blocked exit; NaN: none) and ``junction_reason`` (``foe``/``exit``/``link``; docs/outputs.md).
 
 ``summarize(trace, config)`` needs only the trace and the run config, so a trace alone can be
 re-summarized. ``write_results`` writes ``trace.parquet`` (or ``.csv``) and ``summary.json``
