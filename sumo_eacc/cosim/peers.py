@@ -20,7 +20,7 @@ information and limits as HMPC-EACC — range 300 m (the MPC plans stops within
 m), min-speed 4 m/s (the MPC's ``green_wave_min_speed_mps``) and max-speedfactor 1.0 (never
 above the speed limit, as the MPC). With SUMO's default 100 m the device never acted on the
 shipped corridor (trace identical to ``sumo``) and barely on city_grid (+0.04 % fuel); with these
-settings the corridor bus uses 0.6 % less fuel and the city_grid fleet 5.2 % less (README).
+settings the corridor bus uses 0.8 % less fuel and the city_grid fleet 5.3 % less (README).
 ``--sumo-args "--device.glosa.range 500"`` changes any of them.
 
 The same bus for every driver: every peer drives a copy of the bus's own vType (every attribute
@@ -33,7 +33,7 @@ a constant 1.0 m/s² up to 13.9 m/s, which the engine cannot deliver above ~11 m
 14 m/s): 83 of 350 accelerating steps of the paper_corridor_spat peer needed more traction than
 the engine has, and the fuel accounting charged them at the full-load limit instead — a stronger
 bus than the one the MPCs drive. Grades are not in the profile (SUMO's Krauss ignores them);
-steps that still exceed the engine are counted in the summary (``traction_infeasible_steps``).
+steps that still exceed the engine are counted in the summary (``beyond_engine_steps``).
 A vType that defines its own ``maxAccelProfile`` keeps it. ACC / IDM change ``carFollowModel``
 in the copy too. The other vehicles keep their types.
 
