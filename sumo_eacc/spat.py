@@ -221,7 +221,8 @@ def windows_from_program(phases: Sequence[Any], link_index: int, current_phase: 
     Actuated (``actuated=True``): each phase k lasts in [minDur, maxDur]; its start lies in
     [S_min, S_max] (sums of the preceding phases' bounds) and its end in [S_min + min, S_max +
     max]. A class (G/Y) is *guaranteed* over [latest start, earliest end) of each run of
-    same-class phases; everything else is "R" (unknown = red). The current phase ends in
+    same-class phases; the rest is unknown: "Y" where no red phase can be on (green or amber:
+    never a green to plan on, but not red), else "R" (unknown = red). The current phase ends in
     [max(next_switch, minDur - t_in), max(next_switch, maxDur - t_in)]; with
     ``time_in_phase_s=None`` the earliest end is ``next_switch`` and the latest maxDur.
     A branching ``next`` ends the known sequence (red beyond).
@@ -284,15 +285,31 @@ def windows_from_program(phases: Sequence[Any], link_index: int, current_phase: 
         if end > start and seq[i][0] != "R":
             certain.append(SignalWindow(start, end, seq[i][0]))
         i = j + 1
-    out = []
+    # Where no red phase can be on, the unknown state is green or amber, never red: "Y" (not a
+    # green to plan a crossing on; a bus that can no longer stop there is in the dilemma zone
+    # and proceeds: the amber rule). As "R", an actuated green whose next decision is now read
+    # red from now, and a bus that could not stop got a red stop target inside its braking
+    # distance: an infeasible plan (Berlin fleet, level-3 fallbacks, issue 20). Phase k can be on
+    # only within [its earliest start, its latest end); past the known sequence anything can.
+    red_possible = [(q[1], q[4]) for q in seq if q[0] == "R"] + [(seq[-1][3], INF)]
+    out: list[SignalWindow] = []
+
+    def fill(a: float, b: float) -> None:
+        cuts = sorted({a, b, *(x for iv in red_possible for x in iv if a < x < b)})
+        for u, v in zip(cuts[:-1], cuts[1:]):
+            red = any(lo <= u and v <= hi for lo, hi in red_possible)
+            out.append(SignalWindow(u, v, "R" if red else "Y"))
+
     t = 0.0
     for w in certain:
         if w.start_s > t:
-            out.append(SignalWindow(t, w.start_s, "R"))
+            fill(t, w.start_s)
         out.append(w)
         t = w.end_s
-    if not out or out[-1].end_s < horizon_s:
-        out.append(SignalWindow(t, max(horizon_s, t), "R"))
+    if t < horizon_s:
+        fill(t, horizon_s)
+    elif not out:
+        out.append(SignalWindow(t, t, "R"))
     return merge_windows(out)
 
 
@@ -333,7 +350,8 @@ def must_stop_for(light: LightAhead, speed_mps: float,
       red). If it cannot stop: amber -> proceed (dilemma zone, not a violation); red -> it must
       still stop (braking harder than ``max_decel``), a red light never permits crossing.
     * Green now: it may pass if, at ``max(speed, v_max)``, it reaches the line before the end of
-      this green minus ``margin_s``; otherwise it must stop iff it still ``could_stop``.
+      this green minus ``margin_s``; otherwise it must stop iff it still ``could_stop``. An
+      actuated green whose next decision is now (green or amber from now: "Y") is treated so too.
     A bus stop (``kind == "bus_stop"``) always requires a stop while it is red.
     """
     d = max(0.0, light.distance_m)
@@ -364,6 +382,12 @@ def must_stop_for(light: LightAhead, speed_mps: float,
         for g in light.green_windows():
             if g.start_s <= t_arr <= g.end_s - margin_s:
                 return False
+    vf = max(v, v_max_mps or 0.0)
+    if (state == "Y" and not light.exact and math.isfinite(light.green_latest_end_s) and vf > 0
+            and d / vf <= light.green_latest_end_s - margin_s):
+        # actuated, green now by its program, but its next decision is now (so green or amber
+        # from now): as for a green, the stop is planned when the amber comes
+        return False
     if could_stop(d, v, max_decel_mps2, reaction_s):
         return True
     return state == "R"

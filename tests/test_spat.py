@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from sumo_eacc.spat import (DEFAULT_V_MIN_MPS, MIN_MARGIN_S, GreenWave, LightAhead, PhaseSpec, SignalWindow,
                             bus_stop_as_red, could_stop, feasible_speeds, green_wave_speed,
-                            merge_windows, must_stop_for, signal_class, windows_from_program)
+                            latest_green_end, merge_windows, must_stop_for, signal_class, windows_from_program)
 
 INF = float("inf")
 W = SignalWindow
@@ -76,13 +76,39 @@ def test_actuated_guaranteed_windows_hand_case():
     # then P1 [15|29, 18|32] (no sure amber), P2 [18|32, 28|46], P0 [28|46, 38|66]: none.
     ph = [("G", 15, 10, 20), ("y", 3), ("r", 12, 10, 14)]
     w = windows_from_program(ph, 0, 2, 5.0, 100.0, actuated=True, time_in_phase_s=5.0)
-    assert w == (W(0, 9, "R"), W(9, 15, "G"), W(15, 100, "R"))
+    # [15, 18): P0 or P1 (green or amber), no red before P2's earliest start 18: "Y"
+    assert w == (W(0, 9, "R"), W(9, 15, "G"), W(15, 18, "Y"), W(18, 100, "R"))
     # unknown time in phase: the earliest end is the next decision, the latest maxDur
     w = windows_from_program(ph, 0, 2, 5.0, 100.0, actuated=True, time_in_phase_s=None)
-    assert w == (W(0, 14, "R"), W(14, 15, "G"), W(15, 100, "R"))
+    assert w == (W(0, 14, "R"), W(14, 15, "G"), W(15, 18, "Y"), W(18, 100, "R"))
     # green now for 3 s of a [10, 20] phase: sure until its minDur
     w = windows_from_program(ph, 0, 0, 7.0, 100.0, actuated=True, time_in_phase_s=3.0)
     assert w[0] == W(0, 7, "G")
+
+
+def test_actuated_green_deciding_now_is_not_red():
+    # green now for 12 s of a [10, 20] phase whose next decision is now (SUMO extends it step by
+    # step): green or amber until the amber's end at the earliest (3 s), red only after that.
+    # It read "R" from now, and a bus that could no longer stop got a red stop target it could
+    # not reach: level-3 fallbacks in the Berlin fleet (issue 20).
+    ph = [("G", 15, 10, 20), ("y", 3), ("r", 12, 10, 14)]
+    w = windows_from_program(ph, 0, 0, 0.0, 100.0, actuated=True, time_in_phase_s=12.0)
+    assert w[0] == W(0, 3, "Y") and w[1].start_s == 3 and w[1].state == "R"
+    latest = latest_green_end(ph, 0, 0, 0.0, 12.0)
+    assert latest == pytest.approx(8.0)
+    la = LightAhead("act", 12.0, w, exact=False)
+    # 12 m ahead at 10 m/s: no stop is possible (25 m at 2 m/s^2) -> proceed, as at an amber
+    assert not must_stop_for(la, 10.0, 2.0, margin_s=1.0)
+    # 80 m ahead at 10 m/s: it can stop, but it reaches the line within the latest green -> the
+    # stop is planned when the amber comes (as for a green it can clear)
+    far = LightAhead("act", 60.0, w, exact=False, green_latest_end_s=latest)
+    assert not must_stop_for(far, 10.0, 2.0, margin_s=1.0)
+    # too far to clear even the latest green: stop
+    farther = LightAhead("act", 90.0, w, exact=False, green_latest_end_s=latest)
+    assert must_stop_for(farther, 10.0, 2.0, margin_s=1.0)
+    # a real amber (not green by its program: no latest green end) still means stop if possible
+    amber = LightAhead("act", 60.0, w, exact=False)
+    assert must_stop_for(amber, 10.0, 2.0, margin_s=1.0)
 
 
 def _realize(phases, current, first_len, durations, t_end):
@@ -155,11 +181,13 @@ def test_actuated_guaranteed_green_property(data):
     durs = [[data.draw(st.floats(p[2], p[3])) for p in phases] for _ in range(3)]
     seq = _realize([(p[0],) for p in phases], cur, real_rem, durs, 400.0)
     for w in wins:
-        if w.state == "G":
-            end = min(w.end_s, 300.0)
-            for f in (0.0, 0.25, 0.5, 0.75, 0.999):
-                t = w.start_s + f * (end - w.start_s)
+        end = min(w.end_s, 300.0)
+        for f in (0.0, 0.25, 0.5, 0.75, 0.999):
+            t = w.start_s + f * (end - w.start_s)
+            if w.state == "G":
                 assert _class_at(seq, t, 0) == "G", (w, t)
+            elif w.state == "Y":  # green or amber, never red
+                assert _class_at(seq, t, 0) != "R", (w, t)
 
 
 # ----------------------------------------------------------------------- green wave, hand cases

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import dataclasses
 import logging
+import math
 import time
 from dataclasses import dataclass
 
@@ -264,7 +265,10 @@ class MPCController:
         speed and planned a stop at a green line. The stop is planned when the amber comes
         (Berlin GS_cluster_1673527224: a bus stood 0.3 m before that green line for 40 s)."""
         s = self.settings
-        return (not light.exact and light.current_state == "G"
+        # green by its program now (``green_latest_end_s`` is finite): also when its next decision
+        # is now, which the windows give as "Y" (green or amber from now)
+        return (not light.exact and math.isfinite(light.green_latest_end_s)
+                and light.current_state in ("G", "Y")
                 and not spat.must_stop_for(light, v, s.max_brake_decel_mps2, v_max_mps=v_cap, margin_s=1.0))
 
     def _red_aim(self, light: spat.LightAhead, v: float) -> float | None:
@@ -273,7 +277,8 @@ class MPCController:
         The aim is ``stop_line_margin_m`` before the line when the bus can still stop there at
         the comfortable deceleration. Otherwise: a light that is green now (its green ends within
         the planning margin) is passed -- the bus is in the dilemma zone and the light still
-        permits crossing; an amber/red one is stopped for as close before the line as braking
+        permits crossing; an amber one the plan cannot stop for before the line is passed too
+        (dilemma zone); otherwise it is stopped for as close before the line as braking
         allows, never behind the bus (a stop target behind the front makes the plan infeasible:
         seen 0.098 m before a line at 0.525 m/s, aim -0.2 m, a level-3 safe stop 5 cm short).
         """
@@ -286,6 +291,8 @@ class MPCController:
             return None
         # the shortest stop of the discrete plan: v²/(2 b) plus up to v ΔT/2 of the trapezoid
         shortest = v * v / (2.0 * s.max_brake_decel_mps2) + 0.5 * v * s.dt_s
+        if light.current_state == "Y" and shortest > d:
+            return None  # amber and no stop before the line is possible: dilemma zone, proceed
         return min(d, max(aim, shortest))
 
     # ------------------------------------------------------------------------------------------

@@ -61,7 +61,7 @@ d = sys.argv[1]
 ts.start(["sumo", "-n", d + "/n.net.xml", "-r", d + "/r.rou.xml", "-a", d + "/tls.add.xml",
           "--step-length", "0.5", "--no-step-log", "true", "--seed", "7",
           "--no-warnings", "true"])
-res = {"errors": [], "n_checked": 0, "n_guaranteed": 0}
+res = {"errors": [], "n_checked": 0, "n_guaranteed": 0, "n_not_red": 0}
 # prediction at t=0, before any vehicle exists: straight from the program
 pred = []  # (tls, made_at, abs_start, abs_end, state, exact)
 for tls in ("T1", "T2"):
@@ -114,6 +114,10 @@ for tls, made, a, b, st, exact in pred:
             res["n_guaranteed"] += 1
             if cls != "G":
                 res["errors"].append(f"{tls} guaranteed G at {made} [{a},{b}) but {cls} at {tt}")
+        elif st == "Y":  # green or amber, never red
+            res["n_not_red"] += 1
+            if cls == "R":
+                res["errors"].append(f"{tls} G-or-Y at {made} [{a},{b}) but R at {tt}")
 res["us_per_call"] = 1e6 * t_calls / max(1, calls)
 res["reloads"] = reader.reloads
 res["errors"] = res["errors"][:40]
@@ -139,11 +143,12 @@ def test_predicted_windows_match_sumo(tmp_path):
     assert p.returncode == 0, p.stderr[-3000:]
     line = [l for l in p.stdout.splitlines() if l.startswith("RESULT ")][-1]
     res = json.loads(line[7:])
-    print("lights_ahead: %.1f us/call (3 lights), %d logic loads" % (res["us_per_call"],
-                                                                     res["reloads"]))
+    print("lights_ahead: %.1f us/call (3 lights), %d logic loads, %d not-red checks" % (res["us_per_call"],
+                                                                     res["reloads"], res["n_not_red"]))
     assert res["errors"] == []
     assert res["n_checked"] > 1000          # exact predictions compared step by step
     assert res["n_guaranteed"] > 50         # actuated guaranteed greens were exercised
+    assert res["n_not_red"] > 10            # and actuated green-or-amber windows
     assert res["reloads"] == 3              # logics loaded once per (tls, program)
     # distance to the stop line from the vehicle front (lane AT1 ends at the stop line)
     assert res["dist"]["T1"] < res["dist"]["T2"] < res["dist"]["T3"]
