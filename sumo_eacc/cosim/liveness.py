@@ -177,6 +177,33 @@ def stall_summary(df: pd.DataFrame, dt: float, config: dict | None = None) -> di
     return {"stalled_s": _f(float(m.sum()) * dt), "stalled_episodes": len(episodes), "stalled_longest": longest}
 
 
+def junction_standing(df: pd.DataFrame, dt: float, config: dict | None = None) -> dict:
+    """Seconds the bus stood (< ``HALT_MPS``) with its front inside a junction (internal lane
+    ``:...``), split by cause (issue 20: never stand inside a junction unless SUMO's own driver
+    would be forced to, a foe blocking):
+
+    * ``junction_yield_s`` — forced: SUMO's junction model held the bus against the command
+      (``sumo``: e.g. a left turn at an internal junction point while oncoming traffic passes),
+      the junction guard halted it for a foe in the conflict area ahead (``junction``), or a
+      vehicle ahead stands within the queue gap (``leader``);
+    * ``junction_standing_unforced_s`` — the rest: the bus itself chose to stand there (a stop
+      target, a glide or a safe stop that ended inside). It must be 0;
+    * ``junction_standing_s`` — both.
+    """
+    n = len(df)
+    if n == 0:
+        return {"junction_standing_s": 0.0, "junction_yield_s": 0.0, "junction_standing_unforced_s": 0.0}
+    speed = np.asarray(_col(df, "speed_mps", np.nan), dtype=float)
+    edge = np.asarray(_col(df, "edge", ""), dtype=object).astype(str)
+    inside = np.array([e.startswith(":") for e in edge], dtype=bool)
+    standing = inside & np.isfinite(speed) & (speed < HALT_MPS)
+    why = standing_reasons(df, *gap_settings(config))
+    forced = standing & (why["sumo"] | why["junction"] | why["leader"])
+    return {"junction_standing_s": _f(float(standing.sum()) * dt),
+            "junction_yield_s": _f(float(forced.sum()) * dt),
+            "junction_standing_unforced_s": _f(float((standing & ~forced).sum()) * dt)}
+
+
 def route_summary(df: pd.DataFrame, dt: float) -> dict:
     """``route_completed``, ``route_fraction``, ``arrival_s``, ``route_length_m``, ``route_end``,
     ``bus_stops_planned`` of ONE bus (see module doc)."""

@@ -33,7 +33,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from . import junction, liveness, schedule
+from . import liveness, schedule
 from .monitors import EVENT_COLUMNS
 
 TRACE_COLUMNS = (
@@ -189,8 +189,9 @@ def _vehicle_summary(df: pd.DataFrame, dt: float, density: float, config: dict |
     out.update(_engine_summary(df, dt, config))
     out.update(liveness.route_summary(df, dt))
     out.update(liveness.stall_summary(df, dt, config))
-    # seconds the bus stood (< 0.1 m/s) with its front on an internal junction lane (cosim.junction)
-    out["junction_standing_s"] = _f(junction.junction_standing_s(df["edge"], df["speed_mps"], dt))
+    # seconds the bus stood (< 0.1 m/s) with its front on an internal junction lane, and how much
+    # of it a foe, SUMO's junction model or a standing vehicle ahead forced (cosim.liveness)
+    out.update(liveness.junction_standing(df, dt, config))
     # arrival and departure at each stop served (cosim.schedule; schedule adherence against a peer)
     out["stop_times"] = schedule.stop_times(df)
     return out
@@ -224,7 +225,8 @@ def _events(s: dict) -> dict:
 _SUM_KEYS = ("distance_km", "fuel_g", "fuel_hbefa_g", "engine_off_time_s", "engine_off_steps",
              "engine_off_traction_steps", "beyond_engine_steps", "engine_restarts", "collisions",
              "red_light_violations", "bus_stops_served", "bus_stops_missed", "stops_at_red",
-             "emergency_brakes", "sumo_overrides", "speeding_time_s", "junction_standing_s", "teleports", "vanished",
+             "emergency_brakes", "sumo_overrides", "speeding_time_s", "junction_standing_s", "junction_yield_s",
+             "junction_standing_unforced_s", "teleports", "vanished",
              "cut_ins", "leader_vanished", "program_changes")
 
 
