@@ -96,6 +96,20 @@ def test_files_small_gzipped_and_attributed():
     assert "OpenStreetMap contributors" in readme and "Open Database License" in readme
 
 
+def test_lanes_wide_enough_for_a_bus():
+    """No lane that buses or cars use is narrower than tools/build_city.py MIN_LANE_WIDTH_M: OSM's
+    width=3.2 on two-way Friedrichstraße made two 1.6 m lanes 1.6 m apart, where a 2.55 m bus and
+    the cars of the other direction overlapped (junction collisions with SUMO's own driver too)."""
+    sys.path.insert(0, str(REPO / "tools"))
+    import build_city
+
+    narrow = [(e.getID(), lane.getWidth()) for e in net().getEdges() for lane in e.getLanes()
+              if lane.getWidth() < build_city.MIN_LANE_WIDTH_M - 1e-9
+              and (lane.allows("bus") or lane.allows("passenger"))]
+    assert narrow == []
+    assert build_city.MIN_LANE_WIDTH_M >= 2.55 + 2 * 0.2
+
+
 def test_scenario_and_sumocfg_conventions():
     sc = scenario()
     s = sc["scenario"]
