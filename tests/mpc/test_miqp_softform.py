@@ -85,3 +85,25 @@ def test_soft_form_keeps_what_is_not_a_penalized_slack():
     bl2[6 + 3] = -3.0  # two-sided row
     form = soft_form(H2, f2, A, bu2, bl2, np.zeros(0, int))
     assert form is None
+
+
+def test_native_search_solves_the_explicit_form_when_daqp_cycles_on_the_soft_one(hmpc8, monkeypatch):
+    """DAQP's B&B may cycle (exit flag -2) on the soft rows of a degenerate node (Berlin, N = 15:
+    a bus at 0.1-0.4 m/s just before a stop, 52 steps on the "fallback1:error" path): the native
+    search then solves the same MIQP in its explicit form and returns that optimum."""
+    from sumo_eacc.mpc.miqp import native
+    from sumo_eacc.mpc.miqp.qpdata import EXIT_CYCLE
+
+    qp = standard_form(hmpc8, "stop", seed=1)
+    red = Reducer().reduce(qp, relax=False)
+    z0, fv0, flag0, _ = _daqp_bnb(red)
+    calls = []
+
+    def cycling(form, sense, settings):
+        calls.append(1)
+        return None, 0.0, EXIT_CYCLE, {"setup_time": 1e-4, "solve_time": 1e-3, "nodes": 3}
+
+    monkeypatch.setattr(native, "daqp_soft", cycling)
+    z, fv, flag, info = native._search(red, dict(eps_prox=0.0), True, {})
+    assert calls == [1] and flag0 == flag == 1 and info["soft_cycled"]
+    assert rel(red.value(np.asarray(z)), red.value(np.array(z0))) < 1e-9

@@ -16,8 +16,8 @@ from dataclasses import replace
 import numpy as np
 
 from .perspective import PERSPECTIVE_THETA, perspective_reference, perspective_shift
-from .qpdata import (EXIT_BNB_LIMIT_INCUMBENT, EXIT_INFEASIBLE, EXIT_OPTIMAL, EXIT_TIMELIMIT, SENSE_BINARY,
-                     daqp_module)
+from .qpdata import (EXIT_BNB_LIMIT_INCUMBENT, EXIT_CYCLE, EXIT_INFEASIBLE, EXIT_OPTIMAL, EXIT_TIMELIMIT,
+                     SENSE_BINARY, daqp_module)
 from .softform import SOFT_SLACKS, daqp_soft, soft_form
 from .subqp import fixed_solve, root_bound
 
@@ -144,6 +144,15 @@ def _search(red, st, soft_slacks, costs):
             if soft_slacks else None)
     if form is not None:
         z, fv, flag, info = daqp_soft(form, sense, st)
+        if flag == EXIT_CYCLE:
+            # the same problem with its slacks as variables (soft_form's doc): DAQP cycled on
+            # the soft rows of a degenerate node, with the bus at 0.1-0.4 m/s just before a stop
+            # (Berlin, N = 15: 52 "fallback1:error" steps), and solves the explicit form
+            soft_info = info
+            z, fv, flag, info = daqp_module().solve(red.H, red.f, red.A, red.bu, red.bl, sense, **st)
+            info = dict(info)
+            info["soft_cycled"] = True
+            info["setup_time"] = float(info.get("setup_time", 0.0)) + float(soft_info.get("setup_time", 0.0))
     else:
         z, fv, flag, info = daqp_module().solve(red.H, red.f, red.A, red.bu, red.bl, sense, **st)
     _remember(costs, "daqp_setup", float(info.get("setup_time", 0.0)))

@@ -16,6 +16,7 @@ INF = 1e30  # DAQP's infinity (DAQP_INF in DAQP's include/constants.h)
 EXIT_SOFT_OPTIMAL = 2  # optimal, some soft rows violated (their slacks > 0)
 EXIT_OPTIMAL = 1
 EXIT_INFEASIBLE = -1  # with fval_bound: also "nothing better than the bound"
+EXIT_CYCLE = -2  # DAQP detected cycling of its active set
 EXIT_OVERDETERMINED_INITIAL = -6
 EXIT_TIMELIMIT = -7
 EXIT_BNB_LIMIT_INCUMBENT = 5  # DAQP's B&B stopped by a limit with an incumbent (handled since e1df7fc)
