@@ -236,7 +236,7 @@ class MPCController:
                         targets.append(StopTarget("red", gw.stop_at.tls_id, aim))
             for light in lights:
                 if light.distance_m <= s.stop_lookahead_m and spat.must_stop_for(
-                        light, v, s.max_brake_decel_mps2, v_max_mps=v_cap, margin_s=1.0):
+                        light, v, spat.COMFORT_DECEL_MPS2, v_max_mps=v_cap, margin_s=1.0):
                     aim = self._red_aim(light, v)
                     if aim is not None:
                         targets.append(StopTarget("red", light.tls_id, aim))
@@ -248,7 +248,7 @@ class MPCController:
                                            (spat.SignalWindow(0.0, float("inf"), nxt.current_state),),
                                            exact=True, link_index=nxt.link_index)
                 if nxt.distance_m <= s.stop_lookahead_m and spat.must_stop_for(
-                        now_only, v, s.max_brake_decel_mps2, v_max_mps=v_cap):
+                        now_only, v, spat.COMFORT_DECEL_MPS2, v_max_mps=v_cap):
                     aim = self._red_aim(now_only, v)
                     if aim is not None:
                         targets.append(StopTarget("red", nxt.tls_id, aim))
@@ -269,7 +269,7 @@ class MPCController:
         # is now, which the windows give as "Y" (green or amber from now)
         return (not light.exact and math.isfinite(light.green_latest_end_s)
                 and light.current_state in ("G", "Y")
-                and not spat.must_stop_for(light, v, s.max_brake_decel_mps2, v_max_mps=v_cap, margin_s=1.0))
+                and not spat.must_stop_for(light, v, spat.COMFORT_DECEL_MPS2, v_max_mps=v_cap, margin_s=1.0))
 
     def _red_aim(self, light: spat.LightAhead, v: float) -> float | None:
         """Where the front should halt for ``light`` (m ahead), or None: proceed.
@@ -277,9 +277,10 @@ class MPCController:
         The aim is ``stop_line_margin_m`` before the line when the bus can still stop there at
         the comfortable deceleration. Otherwise: a light that is green now (its green ends within
         the planning margin) is passed -- the bus is in the dilemma zone and the light still
-        permits crossing; an amber one the plan cannot stop for before the line is passed too
-        (dilemma zone); otherwise it is stopped for as close before the line as braking
-        allows, never behind the bus (a stop target behind the front makes the plan infeasible:
+        permits crossing; so is an amber one the bus cannot stop for at the amber rule's
+        deceleration (``spat.could_stop`` with ``spat.COMFORT_DECEL_MPS2``, the red-light
+        monitor's rule: the dilemma zone); otherwise it is stopped for as close before the line
+        as braking allows, never behind the bus (a stop target behind the front makes the plan infeasible:
         seen 0.098 m before a line at 0.525 m/s, aim -0.2 m, a level-3 safe stop 5 cm short).
         """
         s = self.settings
@@ -289,10 +290,10 @@ class MPCController:
             return aim
         if light.current_state == "G":
             return None
+        if light.current_state == "Y" and not spat.could_stop(d, v, spat.COMFORT_DECEL_MPS2):
+            return None  # amber it cannot stop for by the amber rule: dilemma zone, proceed
         # the shortest stop of the discrete plan: v²/(2 b) plus up to v ΔT/2 of the trapezoid
         shortest = v * v / (2.0 * s.max_brake_decel_mps2) + 0.5 * v * s.dt_s
-        if light.current_state == "Y" and shortest > d:
-            return None  # amber and no stop before the line is possible: dilemma zone, proceed
         return min(d, max(aim, shortest))
 
     # ------------------------------------------------------------------------------------------

@@ -46,3 +46,39 @@ def test_an_actuated_green_that_cannot_last_is_still_stopped_for():
     c = MPCController(MPCSettings(formulation="hmpc", horizon=8))
     cmd = c.step(_obs(0.0, 8.0, 60.0, 1.5, latest=1.5))
     assert cmd.mode.startswith("stop-red") or cmd.mode == "plan-stop", cmd.mode
+
+
+def _amber_obs(v, d_line, amber_left_s=3.0, actuated=False, latest=float("nan"), first="Y"):
+    wins = (SignalWindow(0.0, amber_left_s, first), SignalWindow(amber_left_s, 300.0, "R"))
+    light = LightAhead("TL", d_line, wins, exact=not actuated, green_latest_end_s=latest)
+    return Observation(time_s=0.0, speed_mps=v, accel_mps2=0.0, profile_distance_m=np.array([0.0, 5000.0]),
+                       profile_grade_rad=np.zeros(2), profile_speed_limit_mps=np.full(2, 13.89), lights=(light,),
+                       leader=None, bus_stop=None)
+
+
+@pytest.mark.parametrize("formulation", ["hmpc", "baseline"])
+def test_amber_the_bus_cannot_stop_for_by_the_amber_rule_is_passed(formulation):
+    """Amber 31.6 m ahead at 13.33 m/s (Berlin bus_100:1.0, t = 580.2 s): a stop needs 2.8 m/s²,
+    within the brake limit (3 m/s²) but beyond the amber rule's 2 m/s² (spat.COMFORT_DECEL_MPS2,
+    the red-light monitor's rule): the bus is in the dilemma zone and drives on. It planned a
+    stop by the brake limit, which no plan could keep (the terminal "can still stop" rows are at
+    the comfortable 1.5 m/s²): 16 level-3 safe-stop steps braking at 4.5 m/s²."""
+    c = MPCController(MPCSettings(formulation=formulation, horizon=8))
+    cmd = c.step(_amber_obs(13.33, 31.6))
+    assert cmd.fallback_level == 0 and not cmd.mode.startswith("stop-red"), (cmd.mode, cmd.status)
+    assert cmd.speed_mps > 13.33 - 1.5 * DT
+    # 60 m ahead it can stop by the amber rule (44 m at 2 m/s²): it stops, without a fallback
+    c = MPCController(MPCSettings(formulation=formulation, horizon=8))
+    cmd = c.step(_amber_obs(13.33, 70.0))
+    assert cmd.mode.startswith("stop-red") and cmd.fallback_level == 0, (cmd.mode, cmd.status)
+
+
+def test_actuated_green_whose_next_decision_is_now_is_not_a_red_stop():
+    """An actuated green whose next decision is now reads "Y" from now (green or amber: the SPaT
+    reader's windows); 26.8 m ahead at 12.9 m/s (Berlin bus_147:0.0, t = 825 s) the bus cannot
+    stop by the amber rule and the latest green lasts: it drives on, no stop target, no
+    fallback. Read "R" it was a red the bus could not stop for: a level-3 safe stop that ended
+    with the bus standing inside the junction before the line."""
+    c = MPCController(MPCSettings(formulation="hmpc", horizon=8))
+    cmd = c.step(_amber_obs(12.93, 26.8, amber_left_s=3.0, actuated=True, latest=20.0))
+    assert cmd.fallback_level == 0 and not cmd.mode.startswith("stop-red"), (cmd.mode, cmd.status)
