@@ -5,7 +5,8 @@ the problems come from the one builder (``mpc.builder``). Per step:
 
 1. mode logic — follow the leader within sensor range, otherwise drive free on the
    green-wave reference (HMPC) or the set speed (baseline); a stop target (a light that must
-   be stopped for, or the next bus stop) activates d_ITS ≥ 0 and the stop-line term ζ5;
+   be stopped for, or the next bus stop: ``mpc.targets``) activates d_ITS ≥ 0 and the
+   stop-line term ζ5;
 2. the instance — lead prediction (PMPC / FTMPC / constant-accel), grade and speed limits at
    the positions of the previous plan, the gear per horizon step from the previous plan's
    speeds (hence f_app coefficients, P_max, F_t,max);
@@ -17,9 +18,7 @@ from __future__ import annotations
 
 import dataclasses
 import logging
-import math
 import time
-from dataclasses import dataclass
 
 import numpy as np
 
@@ -35,13 +34,12 @@ from .builder import (FAR_M, CUTS_PER_STEP, Instance, MPCProblem, Plan, ProblemS
 from .observation import Command, LeaderObs, Observation
 from .prediction import predict_lead_speeds
 from .settings import MPCSettings
+from .targets import StopTarget, stop_target
 
 log = logging.getLogger(__name__)
 
 #: Distance beyond which the stop-line pull ζ5 is scaled down as (STOP_PULL_M / s0)².
 STOP_PULL_M = 15.0
-#: Front of the bus this far before the end of a bus stop (it must halt inside the stop).
-BUS_STOP_END_MARGIN_M = 1.0
 #: Real-time mode only (``MPCSettings.realtime`` without ``solver_time_limit_ms``): the share of
 #: the control step ΔT the main solve may search; on expiry it returns its best plan with the
 #: proven gap. The rest of the 200 ms step covers the root bound, polishing and unpacking
@@ -54,9 +52,6 @@ AUTO = "auto"
 #: The terminal stop chords cover speeds up to this factor × the bus top speed (a bus can enter
 #: a step above its cap by the speed limit's own step; the chords must bound it there too).
 STOP_CHORD_SPEED_FACTOR = 1.25
-#: A light reported with its stop line at most this far behind the front still governs (a
-#: front standing on the line, within rounding, has not crossed it).
-LIGHT_BEHIND_M = 0.5
 #: Lead prediction: no leader is predicted faster than this [m/s] (144 km/h: above any urban
 #: limit, a bound for a noisy speed measurement, not a behaviour).
 LEAD_SPEED_CAP_MPS = 40.0
@@ -84,13 +79,6 @@ SAFE_STOP_DECEL_FACTOR = 1.5
 def realtime_budget_ms(dt_s: float) -> float:
     """Search budget per control step of ``dt_s`` seconds in real-time mode, in ms."""
     return REALTIME_BUDGET_FRACTION * dt_s * 1000.0
-
-
-@dataclass
-class StopTarget:
-    kind: str          # "red" | "bus_stop"
-    ident: str
-    distance_m: float  # to the point where the front should halt
 
 
 def _resolve_solver(settings: MPCSettings) -> tuple[str, str]:
@@ -207,96 +195,6 @@ class MPCController:
         self.last_result: solvers.SolveResult | None = None
 
     # ------------------------------------------------------------------------------------------
-    def _stop_target(self, obs: Observation, v_cap: float) -> tuple[StopTarget | None, float, str]:
-        """The active stop (if any), the reference speed for free driving, and a mode tag."""
-        s = self.settings
-        v = max(obs.speed_mps, 0.0)
-        set_speed = min(s.set_speed_mps or v_cap, v_cap)  # v_cap = min(limit here, bus top speed)
-        targets: list[StopTarget] = []
-        bs = obs.bus_stop
-        if bs is not None and bs.distance_to_end_m <= s.stop_lookahead_m and bs.distance_to_end_m > -1.0:
-            aim = bs.distance_to_end_m - BUS_STOP_END_MARGIN_M
-            if aim < bs.distance_to_start_m:  # very short stop: aim at its middle
-                aim = 0.5 * (bs.distance_to_start_m + bs.distance_to_end_m)
-            targets.append(StopTarget("bus_stop", bs.stop_id, aim))
-        lights = [light for light in obs.lights if light.distance_m >= -LIGHT_BEHIND_M]
-        v_ref = set_speed
-        tag = "cruise"
-        if self.switching and s.spat == "full":  # HMPC: full SPaT, green wave
-            before_stop = [light for light in lights if bs is None or light.distance_m < bs.distance_to_start_m]
-            if before_stop:
-                gw = spat.green_wave_speed(before_stop, s.green_wave_min_speed_mps, v_cap, set_speed,
-                                            choice=s.green_wave_choice)
-                v_ref = gw.v_ref_mps
-                tag = "green-wave" if gw.feasible else "plan-stop"
-                if not gw.feasible and gw.stop_at is not None and gw.stop_at.kind != "bus_stop" \
-                        and not self._clears_actuated_green(gw.stop_at, v, v_cap):
-                    aim = self._red_aim(gw.stop_at, v)
-                    if aim is not None:
-                        targets.append(StopTarget("red", gw.stop_at.tls_id, aim))
-            for light in lights:
-                if light.distance_m <= s.stop_lookahead_m and spat.must_stop_for(
-                        light, v, spat.COMFORT_DECEL_MPS2, v_max_mps=v_cap, margin_s=1.0):
-                    aim = self._red_aim(light, v)
-                    if aim is not None:
-                        targets.append(StopTarget("red", light.tls_id, aim))
-                        break
-        else:  # baseline (and HMPC with spat="current"): only the current phase of the next light
-            if lights:
-                nxt = lights[0]
-                now_only = spat.LightAhead(nxt.tls_id, nxt.distance_m,
-                                           (spat.SignalWindow(0.0, float("inf"), nxt.current_state),),
-                                           exact=True, link_index=nxt.link_index)
-                if nxt.distance_m <= s.stop_lookahead_m and spat.must_stop_for(
-                        now_only, v, spat.COMFORT_DECEL_MPS2, v_max_mps=v_cap):
-                    aim = self._red_aim(now_only, v)
-                    if aim is not None:
-                        targets.append(StopTarget("red", nxt.tls_id, aim))
-        if not targets:
-            return None, v_ref, tag
-        best = min(targets, key=lambda t: t.distance_m)
-        return best, v_ref, ("stop-" + best.kind)
-
-    def _clears_actuated_green(self, light: spat.LightAhead, v: float, v_cap: float) -> bool:
-        """An actuated light that is green now and that the bus may pass by the amber rule
-        (``spat.must_stop_for``: it can cross before the latest end of this green): the green wave
-        sees only the guaranteed green, which ends at the next possible switch -- under its 2 s
-        margin at every step while SUMO extends the phase step by step -- so it found no green
-        speed and planned a stop at a green line. The stop is planned when the amber comes
-        (Berlin GS_cluster_1673527224: a bus stood 0.3 m before that green line for 40 s)."""
-        s = self.settings
-        # green by its program now (``green_latest_end_s`` is finite): also when its next decision
-        # is now, which the windows give as "Y" (green or amber from now)
-        return (not light.exact and math.isfinite(light.green_latest_end_s)
-                and light.current_state in ("G", "Y")
-                and not spat.must_stop_for(light, v, spat.COMFORT_DECEL_MPS2, v_max_mps=v_cap, margin_s=1.0))
-
-    def _red_aim(self, light: spat.LightAhead, v: float) -> float | None:
-        """Where the front should halt for ``light`` (m ahead), or None: proceed.
-
-        The aim is ``stop_line_margin_m`` before the line when the bus can still stop there at
-        the comfortable deceleration. Otherwise: a light that is green now (its green ends within
-        the planning margin) is passed -- the bus is in the dilemma zone and the light still
-        permits crossing; so is an amber one the bus cannot stop for at the amber rule's
-        deceleration (``spat.could_stop`` with ``spat.COMFORT_DECEL_MPS2``, the red-light
-        monitor's rule: the dilemma zone); otherwise it is stopped for as close before the line
-        as braking allows, never behind the bus (a stop target behind the front makes the plan infeasible:
-        seen 0.098 m before a line at 0.525 m/s, aim -0.2 m, a level-3 safe stop 5 cm short).
-        """
-        s = self.settings
-        d = max(light.distance_m, 0.0)
-        aim = d - s.stop_line_margin_m
-        if aim >= v * v / (2.0 * s.comfort_decel_mps2):
-            return aim
-        if light.current_state == "G":
-            return None
-        if light.current_state == "Y" and not spat.could_stop(d, v, spat.COMFORT_DECEL_MPS2):
-            return None  # amber it cannot stop for by the amber rule: dilemma zone, proceed
-        # the shortest stop of the discrete plan: v²/(2 b) plus up to v ΔT/2 of the trapezoid
-        shortest = v * v / (2.0 * s.max_brake_decel_mps2) + 0.5 * v * s.dt_s
-        return min(d, max(aim, shortest))
-
-    # ------------------------------------------------------------------------------------------
     def build_instance(self, obs: Observation) -> tuple[Instance, str, StopTarget | None, float]:
         """The numbers of this step's MPC (pure function of obs and the previous plan)."""
         s = self.settings
@@ -343,7 +241,7 @@ class MPCController:
         gears = self.model.gears_for_speeds(prev_v[:-1])
         g = gear_arrays(self.model.gears, gears)
 
-        stop, v_ref, mode = self._stop_target(obs, v_cap)
+        stop, v_ref, mode = stop_target(s, self.switching, obs, v_cap)
         leader = obs.leader
         following = leader is not None and leader.gap_m <= s.sensor_range_m
         if following:

@@ -1,0 +1,118 @@
+"""Which stop the MPC plans for this step: a bus stop, a red (or amber) light, or none, and the
+free-driving reference speed (the green wave, paper eq. 1, for the HMPC with full SPaT; the
+baseline sees only the current phase of the next light).
+
+Pure functions of the settings and the observation (``MPCController.build_instance`` calls
+``stop_target``); the amber rule and the windows are ``sumo_eacc.spat``'s.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from .. import spat
+from .observation import Observation
+from .settings import MPCSettings
+
+#: Front of the bus this far before the end of a bus stop (it must halt inside the stop).
+BUS_STOP_END_MARGIN_M = 1.0
+#: A light reported with its stop line at most this far behind the front still governs (a
+#: front standing on the line, within rounding, has not crossed it).
+LIGHT_BEHIND_M = 0.5
+
+
+@dataclass
+class StopTarget:
+    kind: str          # "red" | "bus_stop"
+    ident: str
+    distance_m: float  # to the point where the front should halt
+
+
+def stop_target(s: MPCSettings, switching: bool, obs: Observation,
+                v_cap: float) -> tuple[StopTarget | None, float, str]:
+    """The active stop (if any), the reference speed for free driving, and a mode tag; ``switching``:
+    the HMPC (engine on/off), which plans with the full SPaT when ``s.spat == "full"``."""
+    v = max(obs.speed_mps, 0.0)
+    set_speed = min(s.set_speed_mps or v_cap, v_cap)  # v_cap = min(limit here, bus top speed)
+    targets: list[StopTarget] = []
+    bs = obs.bus_stop
+    if bs is not None and bs.distance_to_end_m <= s.stop_lookahead_m and bs.distance_to_end_m > -1.0:
+        aim = bs.distance_to_end_m - BUS_STOP_END_MARGIN_M
+        if aim < bs.distance_to_start_m:  # very short stop: aim at its middle
+            aim = 0.5 * (bs.distance_to_start_m + bs.distance_to_end_m)
+        targets.append(StopTarget("bus_stop", bs.stop_id, aim))
+    lights = [light for light in obs.lights if light.distance_m >= -LIGHT_BEHIND_M]
+    v_ref = set_speed
+    tag = "cruise"
+    if switching and s.spat == "full":  # HMPC: full SPaT, green wave
+        before_stop = [light for light in lights if bs is None or light.distance_m < bs.distance_to_start_m]
+        if before_stop:
+            gw = spat.green_wave_speed(before_stop, s.green_wave_min_speed_mps, v_cap, set_speed,
+                                        choice=s.green_wave_choice)
+            v_ref = gw.v_ref_mps
+            tag = "green-wave" if gw.feasible else "plan-stop"
+            if not gw.feasible and gw.stop_at is not None and gw.stop_at.kind != "bus_stop" \
+                    and not clears_actuated_green(s, gw.stop_at, v, v_cap):
+                aim = red_aim(s, gw.stop_at, v)
+                if aim is not None:
+                    targets.append(StopTarget("red", gw.stop_at.tls_id, aim))
+        for light in lights:
+            if light.distance_m <= s.stop_lookahead_m and spat.must_stop_for(
+                    light, v, spat.COMFORT_DECEL_MPS2, v_max_mps=v_cap, margin_s=1.0):
+                aim = red_aim(s, light, v)
+                if aim is not None:
+                    targets.append(StopTarget("red", light.tls_id, aim))
+                    break
+    else:  # baseline (and HMPC with spat="current"): only the current phase of the next light
+        if lights:
+            nxt = lights[0]
+            now_only = spat.LightAhead(nxt.tls_id, nxt.distance_m,
+                                       (spat.SignalWindow(0.0, float("inf"), nxt.current_state),),
+                                       exact=True, link_index=nxt.link_index)
+            if nxt.distance_m <= s.stop_lookahead_m and spat.must_stop_for(
+                    now_only, v, spat.COMFORT_DECEL_MPS2, v_max_mps=v_cap):
+                aim = red_aim(s, now_only, v)
+                if aim is not None:
+                    targets.append(StopTarget("red", nxt.tls_id, aim))
+    if not targets:
+        return None, v_ref, tag
+    best = min(targets, key=lambda t: t.distance_m)
+    return best, v_ref, ("stop-" + best.kind)
+
+def clears_actuated_green(s: MPCSettings, light: spat.LightAhead, v: float, v_cap: float) -> bool:
+    """An actuated light that is green now and that the bus may pass by the amber rule
+    (``spat.must_stop_for``: it can cross before the latest end of this green): the green wave
+    sees only the guaranteed green, which ends at the next possible switch -- under its 2 s
+    margin at every step while SUMO extends the phase step by step -- so it found no green
+    speed and planned a stop at a green line. The stop is planned when the amber comes
+    (Berlin GS_cluster_1673527224: a bus stood 0.3 m before that green line for 40 s)."""
+    # green by its program now (``green_latest_end_s`` is finite): also when its next decision
+    # is now, which the windows give as "Y" (green or amber from now)
+    return (not light.exact and math.isfinite(light.green_latest_end_s)
+            and light.current_state in ("G", "Y")
+            and not spat.must_stop_for(light, v, spat.COMFORT_DECEL_MPS2, v_max_mps=v_cap, margin_s=1.0))
+
+def red_aim(s: MPCSettings, light: spat.LightAhead, v: float) -> float | None:
+    """Where the front should halt for ``light`` (m ahead), or None: proceed.
+
+    The aim is ``stop_line_margin_m`` before the line when the bus can still stop there at
+    the comfortable deceleration. Otherwise: a light that is green now (its green ends within
+    the planning margin) is passed -- the bus is in the dilemma zone and the light still
+    permits crossing; so is an amber one the bus cannot stop for at the amber rule's
+    deceleration (``spat.could_stop`` with ``spat.COMFORT_DECEL_MPS2``, the red-light
+    monitor's rule: the dilemma zone); otherwise it is stopped for as close before the line
+    as braking allows, never behind the bus (a stop target behind the front makes the plan infeasible:
+    seen 0.098 m before a line at 0.525 m/s, aim -0.2 m, a level-3 safe stop 5 cm short).
+    """
+    d = max(light.distance_m, 0.0)
+    aim = d - s.stop_line_margin_m
+    if aim >= v * v / (2.0 * s.comfort_decel_mps2):
+        return aim
+    if light.current_state == "G":
+        return None
+    if light.current_state == "Y" and not spat.could_stop(d, v, spat.COMFORT_DECEL_MPS2):
+        return None  # amber it cannot stop for by the amber rule: dilemma zone, proceed
+    # the shortest stop of the discrete plan: v²/(2 b) plus up to v ΔT/2 of the trapezoid
+    shortest = v * v / (2.0 * s.max_brake_decel_mps2) + 0.5 * v * s.dt_s
+    return min(d, max(aim, shortest))
