@@ -347,8 +347,9 @@ def must_stop_for(light: LightAhead, speed_mps: float,
 
     * Amber/red now: if ``could_stop(d, v, max_decel)`` it must stop (amber = red), unless at its
       current speed it arrives when the light is green again (with ``margin_s`` before the next
-      red). If it cannot stop: amber -> proceed (dilemma zone, not a violation); red -> it must
-      still stop (braking harder than ``max_decel``), a red light never permits crossing.
+      red). If it cannot stop: amber -> proceed if at its speed it is over the line before red
+      can come (``clears_before_red``: the dilemma zone, not a violation), else stop; red -> it
+      must still stop (braking harder than ``max_decel``), a red light never permits crossing.
     * Green now: it may pass if, at ``max(speed, v_max)``, it reaches the line before the end of
       this green minus ``margin_s``; otherwise it must stop iff it still ``could_stop``. An
       actuated green whose next decision is now (green or amber from now: "Y") is treated so too.
@@ -390,7 +391,35 @@ def must_stop_for(light: LightAhead, speed_mps: float,
         return False
     if could_stop(d, v, max_decel_mps2, reaction_s):
         return True
-    return state == "R"
+    if state == "R":
+        return True
+    # amber, no stop by the amber rule: drive on only if that takes the front over the line
+    # before red can come; otherwise it must stop (braking harder than the rule), as for red
+    return not clears_before_red(light, v)
+
+
+def red_in_s(light: LightAhead) -> float:
+    """Seconds from now until red can come at ``light``: the end of the green-or-amber windows
+    that are on now (0 when red now, inf when it never turns red)."""
+    t = 0.0
+    for w in light.windows:
+        if w.start_s > t + 1e-9 or w.state not in ("G", "Y"):
+            break
+        t = w.end_s
+    return t
+
+
+def clears_before_red(light: LightAhead, speed_mps: float) -> bool:
+    """Whether the bus, at ``speed_mps``, has its front over the stop line before red can come.
+
+    The amber rule lets a bus that cannot stop drive on; one that would then reach the line
+    only after the amber has ended must stop all the same (Berlin baseline, bus_200:1.0 at
+    t = 383 s: braking comfortably for an amber it had decided to stop for, it saw ``could_stop``
+    at 2 m/s² turn false 29 m before the line at 10.9 m/s with 1.4 s of amber left, drove on
+    and met the red 16 m before the line: a safe stop at 3.6 m/s²)."""
+    v = max(0.0, float(speed_mps))
+    d = max(0.0, light.distance_m)
+    return d <= 1e-9 or (v > 0.0 and d / v <= red_in_s(light))
 
 
 # --------------------------------------------------------------------------------------------

@@ -369,3 +369,21 @@ def test_green_wave_property(lights, v_min, v_max, margin, start_margin):
 
 def test_default_v_min_is_sensible():
     assert 2.0 <= DEFAULT_V_MIN_MPS <= 5.0
+
+
+def test_amber_drive_on_only_when_over_the_line_before_red():
+    """The amber rule lets a bus that cannot stop drive on only if it is then over the line before
+    red can come; one that would reach the line after the amber must stop all the same."""
+    from sumo_eacc.spat import clears_before_red, red_in_s
+    amber = (W(0, 1.4, "Y"), W(1.4, 60, "R"), W(60, 300, "G"))
+    # 29.4 m at 10.9 m/s: no stop at 2 m/s² (29.7 m), line in 2.7 s, red in 1.4 s -> stop
+    la = LightAhead("x", 29.4, amber)
+    assert red_in_s(la) == pytest.approx(1.4) and not clears_before_red(la, 10.9)
+    assert must_stop_for(la, 10.9, 2.0, margin_s=1.0)
+    # 14 m at 10.9 m/s: over the line in 1.3 s -> drive on (dilemma zone, no violation)
+    near = LightAhead("x", 14.0, amber)
+    assert clears_before_red(near, 10.9) and not must_stop_for(near, 10.9, 2.0, margin_s=1.0)
+    # green-or-amber windows then red: red comes at their end; red now: 0; never red: inf
+    assert red_in_s(LightAhead("x", 5, (W(0, 2, "G"), W(2, 5, "Y"), W(5, 30, "R")))) == 5
+    assert red_in_s(LightAhead("x", 5, (W(0, 30, "R"),))) == 0
+    assert red_in_s(LightAhead("x", 5, (W(0, INF, "G"),))) == INF

@@ -193,10 +193,12 @@ class MPCController:
         self.f_applied_kN = 0.0
         self.last_instance: Instance | None = None
         self.last_result: solvers.SolveResult | None = None
+        self.amber_stop = ""  # the light whose amber the amber rule decided to stop for (mpc.targets)
 
     # ------------------------------------------------------------------------------------------
     def build_instance(self, obs: Observation) -> tuple[Instance, str, StopTarget | None, float]:
-        """The numbers of this step's MPC (pure function of obs and the previous plan)."""
+        """The numbers of this step's MPC (pure function of obs, the previous plan and the previous
+        step's amber decision, ``amber_stop``)."""
         s = self.settings
         N, dt = s.horizon, s.dt_s
         v0 = max(float(obs.speed_mps), 0.0)
@@ -241,7 +243,7 @@ class MPCController:
         gears = self.model.gears_for_speeds(prev_v[:-1])
         g = gear_arrays(self.model.gears, gears)
 
-        stop, v_ref, mode = stop_target(s, self.switching, obs, v_cap)
+        stop, v_ref, mode, self.amber_stop = stop_target(s, self.switching, obs, v_cap, self.amber_stop)
         leader = obs.leader
         following = leader is not None and leader.gap_m <= s.sensor_range_m
         if following:

@@ -29,10 +29,19 @@ class StopTarget:
     distance_m: float  # to the point where the front should halt
 
 
-def stop_target(s: MPCSettings, switching: bool, obs: Observation,
-                v_cap: float) -> tuple[StopTarget | None, float, str]:
-    """The active stop (if any), the reference speed for free driving, and a mode tag; ``switching``:
-    the HMPC (engine on/off), which plans with the full SPaT when ``s.spat == "full"``."""
+def stop_target(s: MPCSettings, switching: bool, obs: Observation, v_cap: float,
+                amber_stop: str = "") -> tuple[StopTarget | None, float, str, str]:
+    """The active stop (if any), the reference speed for free driving, a mode tag, and the light
+    whose amber the amber rule decided to stop for ('' if none); ``switching``: the HMPC (engine
+    on/off), which plans with the full SPaT when ``s.spat == "full"``.
+
+    ``amber_stop``: that decision of the previous step. The amber rule decides once, when the
+    light turns amber, and the bus keeps stopping while it stays amber and braking can still stop
+    it before the line: re-decided every step, a baseline bus braking comfortably (1.5 m/s²) for
+    an amber saw ``could_stop`` at the rule's 2 m/s² turn false on the way, drove on and met the
+    red 16 m before the line at 11 m/s (Berlin, bus_200:1.0 at t = 383 s: a safe stop at
+    3.6 m/s²; the baseline sees only the current phase, so ``spat.clears_before_red`` cannot
+    tell it that the amber ends before it arrives)."""
     v = max(obs.speed_mps, 0.0)
     set_speed = min(s.set_speed_mps or v_cap, v_cap)  # v_cap = min(limit here, bus top speed)
     targets: list[StopTarget] = []
@@ -45,6 +54,14 @@ def stop_target(s: MPCSettings, switching: bool, obs: Observation,
     lights = [light for light in obs.lights if light.distance_m >= -LIGHT_BEHIND_M]
     v_ref = set_speed
     tag = "cruise"
+    decided = ""
+    held = next((light for light in lights if amber_stop and light.tls_id == amber_stop and light.kind == "tls"
+                 and light.current_state == "Y"), None)
+    if held is not None:
+        aim = red_aim(s, held, v, decided=True)
+        if aim is not None:
+            targets.append(StopTarget("red", held.tls_id, aim))
+            decided = held.tls_id
     if switching and s.spat == "full":  # HMPC: full SPaT, green wave
         before_stop = [light for light in lights if bs is None or light.distance_m < bs.distance_to_start_m]
         if before_stop:
@@ -63,6 +80,8 @@ def stop_target(s: MPCSettings, switching: bool, obs: Observation,
                 aim = red_aim(s, light, v)
                 if aim is not None:
                     targets.append(StopTarget("red", light.tls_id, aim))
+                    if light.current_state == "Y" and not decided and _tight(s, light, v):
+                        decided = light.tls_id
                     break
     else:  # baseline (and HMPC with spat="current"): only the current phase of the next light
         if lights:
@@ -75,10 +94,19 @@ def stop_target(s: MPCSettings, switching: bool, obs: Observation,
                 aim = red_aim(s, now_only, v)
                 if aim is not None:
                     targets.append(StopTarget("red", nxt.tls_id, aim))
+                    if nxt.current_state == "Y" and not decided and _tight(s, nxt, v):
+                        decided = nxt.tls_id
     if not targets:
-        return None, v_ref, tag
+        return None, v_ref, tag, decided
     best = min(targets, key=lambda t: t.distance_m)
-    return best, v_ref, ("stop-" + best.kind)
+    return best, v_ref, ("stop-" + best.kind), decided
+
+def _tight(s: MPCSettings, light: spat.LightAhead, v: float) -> bool:
+    """A stop for ``light`` needs more than the planned stops' comfortable deceleration: only then
+    can braking comfortably turn the amber rule's ``could_stop`` false on the way, so only then is
+    the amber decision kept (``stop_target``)."""
+    return max(light.distance_m, 0.0) < v * v / (2.0 * s.comfort_decel_mps2)
+
 
 def clears_actuated_green(s: MPCSettings, light: spat.LightAhead, v: float, v_cap: float) -> bool:
     """An actuated light that is green now and that the bus may pass by the amber rule
@@ -93,7 +121,7 @@ def clears_actuated_green(s: MPCSettings, light: spat.LightAhead, v: float, v_ca
             and light.current_state in ("G", "Y")
             and not spat.must_stop_for(light, v, spat.COMFORT_DECEL_MPS2, v_max_mps=v_cap, margin_s=1.0))
 
-def red_aim(s: MPCSettings, light: spat.LightAhead, v: float) -> float | None:
+def red_aim(s: MPCSettings, light: spat.LightAhead, v: float, decided: bool = False) -> float | None:
     """Where the front should halt for ``light`` (m ahead), or None: proceed.
 
     The aim is ``stop_line_margin_m`` before the line when the bus can still stop there at
@@ -101,9 +129,12 @@ def red_aim(s: MPCSettings, light: spat.LightAhead, v: float) -> float | None:
     the planning margin) is passed -- the bus is in the dilemma zone and the light still
     permits crossing; so is an amber one the bus cannot stop for at the amber rule's
     deceleration (``spat.could_stop`` with ``spat.COMFORT_DECEL_MPS2``, the red-light
-    monitor's rule: the dilemma zone); otherwise it is stopped for as close before the line
+    monitor's rule: the dilemma zone) if it is over the line before red can come
+    (``spat.clears_before_red``); otherwise it is stopped for as close before the line
     as braking allows, never behind the bus (a stop target behind the front makes the plan infeasible:
     seen 0.098 m before a line at 0.525 m/s, aim -0.2 m, a level-3 safe stop 5 cm short).
+    ``decided``: the amber rule already decided to stop for this amber (``stop_target``): the
+    bus keeps stopping while the brake limit still stops it before the line.
     """
     d = max(light.distance_m, 0.0)
     aim = d - s.stop_line_margin_m
@@ -111,8 +142,11 @@ def red_aim(s: MPCSettings, light: spat.LightAhead, v: float) -> float | None:
         return aim
     if light.current_state == "G":
         return None
-    if light.current_state == "Y" and not spat.could_stop(d, v, spat.COMFORT_DECEL_MPS2):
-        return None  # amber it cannot stop for by the amber rule: dilemma zone, proceed
+    if light.current_state == "Y" and not decided and not spat.could_stop(d, v, spat.COMFORT_DECEL_MPS2) \
+            and spat.clears_before_red(light, v):
+        return None  # amber it cannot stop for by the amber rule, over the line in time: proceed
     # the shortest stop of the discrete plan: v²/(2 b) plus up to v ΔT/2 of the trapezoid
     shortest = v * v / (2.0 * s.max_brake_decel_mps2) + 0.5 * v * s.dt_s
+    if light.current_state == "Y" and decided and shortest > d:
+        return None  # decided to stop, but no braking stops it before the line any more: drive on
     return min(d, max(aim, shortest))

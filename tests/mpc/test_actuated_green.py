@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from sumo_eacc.mpc.controller import MPCController
-from sumo_eacc.mpc.observation import Observation
+from sumo_eacc.mpc.observation import LeaderObs, Observation
 from sumo_eacc.mpc.settings import MPCSettings
 from sumo_eacc.spat import LightAhead, SignalWindow
 
@@ -82,3 +82,31 @@ def test_actuated_green_whose_next_decision_is_now_is_not_a_red_stop():
     c = MPCController(MPCSettings(formulation="hmpc", horizon=8))
     cmd = c.step(_amber_obs(12.93, 26.8, amber_left_s=3.0, actuated=True, latest=20.0))
     assert cmd.fallback_level == 0 and not cmd.mode.startswith("stop-red"), (cmd.mode, cmd.status)
+
+
+@pytest.mark.parametrize("formulation", ["baseline", "hmpc"])
+def test_the_amber_decision_is_kept_once_made(formulation):
+    """Amber 48.9 m ahead at 13.43 m/s, 3 s of it left (Berlin baseline bus_200:1.0, t = 381.4 s):
+    the bus can stop by the amber rule (45.1 m at 2 m/s²) and decides to. Braking comfortably, it
+    saw ``could_stop`` at 2 m/s² turn false 29 m before the line, drove on, met the red 16 m
+    before the line at 11 m/s and stopped with a level-3 safe stop. The decision is made once:
+    it keeps braking, never accelerates again, and stands before the line."""
+    c = MPCController(MPCSettings(formulation=formulation, horizon=8, prediction="ftmpc"))
+    wins = (SignalWindow(0.0, 3.0, "Y"), SignalWindow(3.0, 60.0, "R"), SignalWindow(60.0, 300.0, "G"))
+    v, x, t, speeds = 13.43, 0.0, 0.0, []
+    x_lead, v_lead = 72.65, 10.18          # the car ahead drives on through the amber
+    while t < 12.0:
+        light = LightAhead("TL", 48.9 - x, tuple(SignalWindow(max(0.0, w.start_s - t), w.end_s - t, w.state)
+                                               for w in wins if w.end_s > t))
+        lead = LeaderObs("car", x_lead - x, v_lead) if x_lead - x < 100.0 else None
+        obs = Observation(time_s=t, speed_mps=v, accel_mps2=0.0, profile_distance_m=np.array([0.0, 5000.0]),
+                          profile_grade_rad=np.zeros(2), profile_speed_limit_mps=np.full(2, 13.89), lights=(light,),
+                          leader=lead, bus_stop=None)
+        cmd = c.step(obs)
+        assert "stop-red" in cmd.mode and cmd.fallback_level == 0, (t, cmd.mode, cmd.status)
+        x += DT / 2 * (v + cmd.speed_mps)
+        x_lead += DT * v_lead
+        speeds.append(cmd.speed_mps)
+        v, t = cmd.speed_mps, t + DT
+    assert x <= 48.9 and v < 0.1, f"front {x:.2f} m (line at 48.9 m), speed {v:.2f} m/s"
+    assert all(b <= a + 1e-6 for a, b in zip(speeds, speeds[1:])), "accelerated again after deciding to stop"
