@@ -134,7 +134,9 @@ def red_aim(s: MPCSettings, light: spat.LightAhead, v: float, decided: bool = Fa
     as braking allows, never behind the bus (a stop target behind the front makes the plan infeasible:
     seen 0.098 m before a line at 0.525 m/s, aim -0.2 m, a level-3 safe stop 5 cm short).
     ``decided``: the amber rule already decided to stop for this amber (``stop_target``): the
-    bus keeps stopping while the brake limit still stops it before the line.
+    bus keeps stopping. At an amber that even the brake limit cannot stop it for it drives on,
+    whether or not it would be over the line before red (stopping at 4.5 m/s² on the line and
+    crawling over it in the red is worse: Berlin bus_300:1.0, t = 701 s).
     """
     d = max(light.distance_m, 0.0)
     aim = d - s.stop_line_margin_m
@@ -147,6 +149,6 @@ def red_aim(s: MPCSettings, light: spat.LightAhead, v: float, decided: bool = Fa
         return None  # amber it cannot stop for by the amber rule, over the line in time: proceed
     # the shortest stop of the discrete plan: v²/(2 b) plus up to v ΔT/2 of the trapezoid
     shortest = v * v / (2.0 * s.max_brake_decel_mps2) + 0.5 * v * s.dt_s
-    if light.current_state == "Y" and decided and shortest > d:
-        return None  # decided to stop, but no braking stops it before the line any more: drive on
+    if light.current_state == "Y" and shortest > d:
+        return None  # amber and no braking stops it before the line (any more): drive on
     return min(d, max(aim, shortest))

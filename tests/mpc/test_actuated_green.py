@@ -110,3 +110,13 @@ def test_the_amber_decision_is_kept_once_made(formulation):
         v, t = cmd.speed_mps, t + DT
     assert x <= 48.9 and v < 0.1, f"front {x:.2f} m (line at 48.9 m), speed {v:.2f} m/s"
     assert all(b <= a + 1e-6 for a, b in zip(speeds, speeds[1:])), "accelerated again after deciding to stop"
+
+
+def test_amber_no_braking_can_stop_for_is_driven_through():
+    """Amber 8.6 m ahead at 8.22 m/s with 0.6 s of it left (Berlin bus_300:1.0, t = 701 s): the bus
+    is not over the line before red, but no braking stops it before the line either (12.1 m at the
+    brake limit): it drives on. It planned a stop at the line, a level-3 safe stop braked it for
+    11 steps to a halt on the line, and it crawled over it in the red."""
+    c = MPCController(MPCSettings(formulation="hmpc", horizon=8))
+    cmd = c.step(_amber_obs(8.22, 8.6, amber_left_s=0.6))
+    assert cmd.fallback_level == 0 and not cmd.mode.startswith("stop-red"), (cmd.mode, cmd.status)
