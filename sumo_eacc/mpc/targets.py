@@ -2,8 +2,9 @@
 free-driving reference speed (the green wave, paper eq. 1, for the HMPC with full SPaT; the
 baseline sees only the current phase of the next light).
 
-Pure functions of the settings and the observation (``MPCController.build_instance`` calls
-``stop_target``); the amber rule and the windows are ``sumo_eacc.spat``'s.
+Pure functions of the settings, the observation and the previous step's amber decision
+(``MPCController.build_instance`` calls ``stop_target``); the amber rule and the windows are
+``sumo_eacc.spat``'s.
 """
 
 from __future__ import annotations
@@ -101,6 +102,7 @@ def stop_target(s: MPCSettings, switching: bool, obs: Observation, v_cap: float,
     best = min(targets, key=lambda t: t.distance_m)
     return best, v_ref, ("stop-" + best.kind), decided
 
+
 def _tight(s: MPCSettings, light: spat.LightAhead, v: float) -> bool:
     """A stop for ``light`` needs more than the planned stops' comfortable deceleration: only then
     can braking comfortably turn the amber rule's ``could_stop`` false on the way, so only then is
@@ -120,6 +122,7 @@ def clears_actuated_green(s: MPCSettings, light: spat.LightAhead, v: float, v_ca
     return (not light.exact and math.isfinite(light.green_latest_end_s)
             and light.current_state in ("G", "Y")
             and not spat.must_stop_for(light, v, spat.COMFORT_DECEL_MPS2, v_max_mps=v_cap, margin_s=1.0))
+
 
 def red_aim(s: MPCSettings, light: spat.LightAhead, v: float, decided: bool = False) -> float | None:
     """Where the front should halt for ``light`` (m ahead), or None: proceed.
