@@ -413,10 +413,11 @@ def clears_before_red(light: LightAhead, speed_mps: float) -> bool:
     """Whether the bus, at ``speed_mps``, has its front over the stop line before red can come.
 
     The amber rule lets a bus that cannot stop drive on; one that would then reach the line
-    only after the amber has ended must stop all the same (Berlin baseline, bus_200:1.0 at
-    t = 383 s: braking comfortably for an amber it had decided to stop for, it saw ``could_stop``
-    at 2 m/s² turn false 29 m before the line at 10.9 m/s with 1.4 s of amber left, drove on
-    and met the red 16 m before the line: a safe stop at 3.6 m/s²)."""
+    only after the amber has ended must stop all the same: 29 m before the line at 10.9 m/s
+    with 1.4 s of amber left it reaches the line in the red (Berlin, bus_200:1.0 at t = 383 s,
+    which drove on and met the red 16 m before the line: a safe stop at 3.6 m/s²). With only the
+    current phase known (``red_in_s`` = inf) every amber counts as cleared; the baseline keeps
+    its amber decision instead (``mpc.targets.stop_target``)."""
     v = max(0.0, float(speed_mps))
     d = max(0.0, light.distance_m)
     return d <= 1e-9 or (v > 0.0 and d / v <= red_in_s(light))

@@ -187,7 +187,7 @@ def junction_standing(df: pd.DataFrame, dt: float, config: dict | None = None) -
       the junction guard halted it for a foe in the conflict area ahead (``junction``), or a
       vehicle ahead stands within the queue gap (``leader``);
     * ``junction_standing_unforced_s`` — the rest: the bus itself chose to stand there (a stop
-      target, a glide or a safe stop that ended inside). It must be 0;
+      target, a glide or a safe stop that ended inside); issue 20 asks for 0;
     * ``junction_standing_s`` — both.
     """
     n = len(df)
