@@ -420,13 +420,14 @@ builds a similar but different network: OSM changes every day.
 
 With SUMO's own drivers (`sumo -c berlin.sumocfg`, SUMO 1.28, measured when these files were
 built): all {len(info['lines']) * 2} buses complete their routes with every planned stop served by
-t = 1906.4 s, no teleports, and 3 *junction* collisions (SUMO checks junctions here): at
-Friedrichstraße × Unter den Linden, a priority junction in this network although signalized in
-reality (its OSM signals are 15–16 m from the junction node and netconvert's guess does not take
-them), a car turning left from Friedrichstraße hits bus `bus_147:1.0` at t = 892.8 s and another
-car at t = 2238.0 s; two cars collide in junction `cluster_3378459427_3378459431` at t = 2287.0 s.
-(Tried and not kept: that junction made a traffic light with `--tls.set` gave 6 collisions
-there; `--junctions.join-dist 15` / `20` gave 3 / 6 at this and other junctions.)
+t = 1906.4 s, no teleports and no collisions (SUMO checks junctions here). Before the narrow lanes
+were widened (step 1) there were 3 *junction* collisions: at Friedrichstraße × Unter den Linden,
+a priority junction in this network although signalized in reality (its OSM signals are 15–16 m
+from the junction node and netconvert's guess does not take them), where the two 1.6 m lanes of
+Friedrichstraße made a car turning left hit bus `bus_147:1.0` at t = 892.8 s and another car at
+t = 2238.0 s; and two cars in junction `cluster_3378459427_3378459431` at t = 2287.0 s.
+(Tried before and not kept: that junction made a traffic light with `--tls.set` gave 6
+collisions there; `--junctions.join-dist 15` / `20` gave 3 / 6 at this and other junctions.)
 `tests/test_city_network.py` checks the files (loading, lines, stops,
 actuated lights, a 60 s run) and, marked slow, that this script rebuilds them byte for byte.
 """
