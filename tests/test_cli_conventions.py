@@ -225,3 +225,13 @@ def test_an_unwritable_out_names_the_option(capsys):
     assert _option_of_path(parser, args, "/proc/forbidden") == "--out /proc/forbidden/x"
     assert _option_of_path(parser, args, "/proc/forbidden/x/runs/r1/run.json") == "--out /proc/forbidden/x"
     assert _option_of_path(parser, args, "/somewhere/else") is None and _option_of_path(parser, args, None) is None
+
+
+@pytest.mark.sumo
+def test_compare_has_a_default_out_folder_as_run_has(tmp_path, monkeypatch):
+    """`compare` without --out writes to out/<scenario>-compare (run: out/<scenario>-<controller>-N<h>);
+    it required --out, which a new user met as 'the following arguments are required'."""
+    monkeypatch.chdir(tmp_path)
+    assert main(["compare", str(NETWORKS_DIR / "paper_corridor"), "--controllers", "sumo", "--until", "5",
+                 "--quiet", "--workers", "1"]) == 0
+    assert (tmp_path / "out" / "paper_corridor-compare" / "compare.json").is_file()

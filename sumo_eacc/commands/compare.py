@@ -1,4 +1,4 @@
-"""`sumo-eacc compare SCENARIO --controllers hmpc,baseline,sumo,glosa --out DIR`.
+"""`sumo-eacc compare SCENARIO --controllers hmpc,baseline,sumo,glosa [--out DIR]`.
 
 Runs each controller in its own process (``DIR/runs/<controller>/``, finished runs reused) and
 writes ``DIR/compare.md``, ``compare.csv``, ``compare.json`` and the plots ``space_time.png``,
@@ -30,7 +30,8 @@ def add_arguments(parser):
                         help="the buses every controller drives (as sumo-eacc run --buses; default: the scenario's)")
     parser.add_argument("--seed", default="42", metavar="S", help="SUMO random seed of every run (default 42)")
     parser.add_argument("--workers", default="2", metavar="K", help="runs in parallel (default 2)")
-    parser.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    parser.add_argument("--out", default=None, metavar="DIR",
+                        help="output folder (default out/<scenario>-compare, as run's out/<scenario>-<controller>-N<h>)")
 
 
 def main(args) -> int:
@@ -54,7 +55,12 @@ def main(args) -> int:
     if ref is not None and ref not in controllers:
         raise InputError(f"--reference {args.reference!r} is not among --controllers {','.join(controllers)}")
     fuel_accounting(args.start_stop)   # the policy names of bus.fuel (one rule with run)
-    out = Path(args.out)
+    if args.out is None:
+        from ..scenario import load_scenario
+
+        out = Path("out") / f"{load_scenario(args.scenario).name}-compare"
+    else:
+        out = Path(args.out)
     if out.exists() and not out.is_dir():
         raise InputError(f"--out {out} exists and is not a folder")
     from .. import console
