@@ -53,6 +53,8 @@ import math
 import numpy as np
 import pandas as pd
 
+from .junction import junction_standing_mask
+
 HALT_MPS = 0.1
 STOP_TOL_M = 0.5          # MPCSettings.stop_tolerance_m / monitors.STOP_TOL_M
 STOP_MARGIN_M = 1.0
@@ -193,10 +195,7 @@ def junction_standing(df: pd.DataFrame, dt: float, config: dict | None = None) -
     n = len(df)
     if n == 0:
         return {"junction_standing_s": 0.0, "junction_yield_s": 0.0, "junction_standing_unforced_s": 0.0}
-    speed = np.asarray(_col(df, "speed_mps", np.nan), dtype=float)
-    edge = np.asarray(_col(df, "edge", ""), dtype=object).astype(str)
-    inside = np.array([e.startswith(":") for e in edge], dtype=bool)
-    standing = inside & np.isfinite(speed) & (speed < HALT_MPS)
+    standing = junction_standing_mask(_col(df, "edge", ""), _col(df, "speed_mps", np.nan))
     why = standing_reasons(df, *gap_settings(config))
     forced = standing & (why["sumo"] | why["junction"] | why["leader"])
     return {"junction_standing_s": _f(float(standing.sum()) * dt),
