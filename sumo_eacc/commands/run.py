@@ -122,12 +122,22 @@ def _route_text(s: dict) -> str:
     return f"NOT completed ({cov}" + (f"; {s.get('buses_completed')}/{n} buses completed)" if n > 1 else ")")
 
 
+def _budget_text(s: dict) -> str:
+    """The parts of the trip time (``trip_time_budget_s``, cosim.trip_time), nonzero ones only."""
+    b = s.get("trip_time_budget_s") or {}
+    names = (("moving", "moving"), ("bus_stop", "at stops"), ("red_light", "at red lights"), ("junction", "junction"),
+             ("queue", "queue"), ("stalled", "stalled"), ("start_up", "start-up"))
+    return ", ".join(f"{label} {b[k]:.1f}" for k, label in names if b.get(k)) + " s" if b else "n/a"
+
+
 def summary_table(s: dict) -> str:
     flags = attention(s)
+    fleet = (s.get("n_buses") or 0) > 1
     rows = [
         ("buses", s.get("n_buses")),
-        ("distance", _fmt(s.get("distance_km"), " km", 3)),
-        ("trip time", _fmt(s.get("trip_time_s"), " s", 1)),
+        ("distance" + (" (all buses)" if fleet else ""), _fmt(s.get("distance_km"), " km", 3)),
+        ("trip time" + (" (longest bus)" if fleet else ""), _fmt(s.get("trip_time_s"), " s", 1)),
+        ("time" + (" (all buses)" if fleet else ""), _budget_text(s)),
         ("fuel (engine model)", _fmt(s.get("fuel_g"), " g", 1) + f"  ({_fmt(s.get('fuel_l_per_100km'), ' L/100km', 1)})"),
         ("fuel (SUMO HBEFA4)", _fmt(s.get("fuel_hbefa_g"), " g", 1)),
         ("engine off", _fmt(s.get("engine_off_time_s"), " s", 1)),

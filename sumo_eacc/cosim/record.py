@@ -33,7 +33,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from . import liveness, schedule
+from . import liveness, schedule, trip_time
 from .monitors import EVENT_COLUMNS
 
 TRACE_COLUMNS = (
@@ -192,6 +192,8 @@ def _vehicle_summary(df: pd.DataFrame, dt: float, density: float, config: dict |
     # seconds the bus stood (< 0.1 m/s) with its front on an internal junction lane, and how much
     # of it a foe, SUMO's junction model or a standing vehicle ahead forced (cosim.liveness)
     out.update(liveness.junction_standing(df, dt, config))
+    # the trip time in parts: moving, and standing at stops, at red lights, ... (cosim.trip_time)
+    out.update(trip_time.trip_time_budget(df, dt, config))
     # arrival and departure at each stop served (cosim.schedule; schedule adherence against a peer)
     out["stop_times"] = schedule.stop_times(df)
     return out
@@ -293,6 +295,7 @@ def summarize(trace: pd.DataFrame, config: dict, versions: dict | None = None) -
             out["fuel_parts_g"] = {k: _f(sum(b["fuel_parts_g"][k] or 0.0 for b in per_bus))
                                    for k in per_bus[0]["fuel_parts_g"]}
         out.update(liveness.fleet_route(per_bus))
+        out.update(trip_time.fleet_budget(per_bus))
     for b in per_bus:
         b["events"] = _events(b)
     lead_df = trace[trace["role"] == "lead"]

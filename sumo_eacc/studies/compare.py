@@ -32,7 +32,7 @@ from ..provenance import atomic_write, versions, versions_line, write_json
 from .attention import attention
 from .registry import CONTROLLERS, PEERS  # the one registry of controller names (peers: SUMO drives)
 from .runs import Runner, RunSpec, execute_runs
-from .network import network_columns, schedule_columns, schedule_delays
+from .network import network_columns, schedule_columns, schedule_delays, trip_time_against
 from .savings import decompose, fuel_savings_pct, incomplete_reason
 
 
@@ -179,6 +179,7 @@ def add_schedule(rows: list[dict], summaries: dict[str, dict]) -> None:
         mine = summaries.get(r["controller"])
         r.update(schedule_columns(peer, mine))
         r["schedule"] = schedule_delays(peer, mine) if peer and mine else None
+        r["trip_time_vs_peer"] = trip_time_against(peer, mine) if peer and mine else None
 
 
 def schedule_markdown(rows: list[dict]) -> list[str]:
@@ -196,6 +197,34 @@ def schedule_markdown(rows: list[dict]) -> list[str]:
             dep = [s["departure_delay_s"] for s in b["stops"] if s["departure_delay_s"] is not None]
             L.append(f"| {r['controller']} | {b['vehicle_id']} | {b['stops_matched']} | {_num(b['delay_s_mean'])} | "
                      f"{_num(b['delay_s_max'])} | {_num(sum(dep) / len(dep)) if dep else 'n/a'} |")
+    return L + [""]
+
+
+TRIP_TIME_PARTS = (("moving", "moving"), ("bus_stop", "at stops"), ("red_light", "at red lights"),
+                   ("junction", "junction"), ("queue", "queue"), ("stalled", "stalled"), ("start_up", "start-up"))
+
+
+def trip_time_markdown(rows: list[dict]) -> list[str]:
+    """Each bus's trip time against the ``sumo`` peer's same bus, and where the difference goes
+    (``studies.network.trip_time_against``, the parts of ``cosim.trip_time``)."""
+    have = [r for r in rows if r.get("trip_time_vs_peer") and r["controller"] != SCHEDULE_PEER]
+    if not have:
+        return []
+    L = [f"Trip time against the `{SCHEDULE_PEER}` peer's same bus, and where the difference goes (s; positive = "
+         "longer than the peer; the parts sum to the difference; docs/outputs.md, `trip_time_budget_s`):", "",
+         "| controller | bus | trip [s] | peer [s] | difference | " + " | ".join(h for _, h in TRIP_TIME_PARTS)
+         + " | red lights the peer passed without standing |",
+         "|---|---|---:|---:|---:|" + "---:|" * len(TRIP_TIME_PARTS) + "---|"]
+    for r in have:
+        for b in r["trip_time_vs_peer"]["buses"]:
+            if b["delta_s"] is None:
+                L.append(f"| {r['controller']} | {b['vehicle_id']} | {_num(b['trip_time_s'])} | "
+                         f"{_num(b['peer_trip_time_s'])} | n/a (route not completed) |" + " |" * (len(TRIP_TIME_PARTS) + 1))
+                continue
+            red = ", ".join(f"{k} {v:.1f} s" for k, v in b["red_passed_by_peer"].items()) or "none"
+            L.append(f"| {r['controller']} | {b['vehicle_id']} | {_num(b['trip_time_s'])} | {_num(b['peer_trip_time_s'])} | "
+                     f"{b['delta_s']:+.1f} s ({b['delta_pct']:+.1f} %) | "
+                     + " | ".join(f"{b['parts_delta_s'][k]:+.1f}" for k, _ in TRIP_TIME_PARTS) + f" | {red} |")
     return L + [""]
 
 
@@ -367,7 +396,7 @@ def run_compare(scenario_arg: str, controllers: list[str], out_dir: Path, horizo
           f"Versions: {versions_line(prov)} (each run's own in its summary.json).", "",
           markdown_table(rows), ""]
     md += decomposition_markdown(rows, reference)
-    md += network_markdown(rows) + schedule_markdown(rows)
+    md += network_markdown(rows) + schedule_markdown(rows) + trip_time_markdown(rows)
     if dnotes:   # said where the numbers are, not only in notes.txt
         md[2:2] = [f"**Reference data missing — {'; '.join(dnotes)}.** Fuel and the lead's driving are not the "
                    "data folder's (set SUMO_EACC_DATA or provide ../shared/data).", ""]

@@ -8,6 +8,11 @@
   seed): ``delay_s_mean`` / ``delay_s_max`` over all matched stops, and per bus. Buses are matched
   by vehicle id, stops by id and occurrence (the k-th time a bus serves that stop); a stop served
   in one run only is counted in ``stops_unmatched``, never given a delay.
+* ``trip_time_against(peer, other)`` — per controlled bus that completed its route in both runs,
+  its trip time against the ``peer``'s same bus, and the difference in the parts of
+  ``cosim.trip_time`` (moving, at bus stops, at red lights, junction, queue, stalled, start-up):
+  how much of it is slower driving and how much waiting. ``red_passed_by_peer`` lists the lights
+  where this bus stood at red (seconds) and the peer's bus never stood at red.
 * ``t_interval(deltas)`` — mean and two-sided 95 % Student-t confidence interval of paired
   differences (one per seed), ``mean ± t(0.975, n−1) · sd / √n``; no interval below two pairs.
 """
@@ -85,6 +90,34 @@ def schedule_columns(peer: dict | None, other: dict | None) -> dict:
     d = schedule_delays(peer, other)
     return {"schedule_delay_s_mean": d["delay_s_mean"], "schedule_delay_s_max": d["delay_s_max"],
             "schedule_stops_matched": d["stops_matched"]}
+
+
+def trip_time_against(peer: dict, other: dict) -> dict:
+    """Trip time and its parts of ``other``'s buses against the ``peer`` run's same bus (module
+    doc); summaries (``summary.json``) with ``buses[i].trip_time_budget_s``. Buses that did not
+    complete their route in either run are listed with ``complete`` False and no difference."""
+    from ..cosim.trip_time import PARTS
+
+    peer_buses = {b["vehicle_id"]: b for b in peer.get("buses") or []}
+    out = []
+    for b in other.get("buses") or []:
+        pb = peer_buses.get(b["vehicle_id"])
+        if pb is None:
+            continue
+        complete = b.get("route_completed") is True and pb.get("route_completed") is True
+        row = {"vehicle_id": b["vehicle_id"], "complete": complete, "trip_time_s": b.get("trip_time_s"),
+               "peer_trip_time_s": pb.get("trip_time_s"), "delta_s": None, "delta_pct": None, "parts_delta_s": None,
+               "red_passed_by_peer": None}
+        mine, theirs = b.get("trip_time_budget_s"), pb.get("trip_time_budget_s")
+        if complete and mine and theirs and _num(pb.get("trip_time_s")):
+            row["delta_s"] = _num(b["trip_time_s"]) - _num(pb["trip_time_s"])
+            row["delta_pct"] = 100.0 * row["delta_s"] / _num(pb["trip_time_s"])
+            row["parts_delta_s"] = {p: (mine.get(p) or 0.0) - (theirs.get(p) or 0.0) for p in PARTS}
+            peer_red = pb.get("red_light_s_by_light") or {}
+            row["red_passed_by_peer"] = {k: v for k, v in (b.get("red_light_s_by_light") or {}).items()
+                                         if k and not peer_red.get(k)}
+        out.append(row)
+    return {"buses": out}
 
 
 def t_interval(deltas, confidence: float = CONFIDENCE) -> dict:

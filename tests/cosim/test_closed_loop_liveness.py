@@ -33,6 +33,9 @@ def assert_live_and_complete(s, stops_per_bus):
         assert b["route_completed"] is True, (b["vehicle_id"], b["route_fraction"], b["route_end"])
         assert b["stalled_s"] == 0.0, (b["vehicle_id"], b.get("stalled_longest"))
         assert b["bus_stops_missed"] == 0 and b["bus_stops_served"] == stops_per_bus
+        parts = b["trip_time_budget_s"]   # cosim.trip_time: every step in one part
+        assert sum(parts.values()) == pytest.approx(b["trip_time_s"], abs=1e-6), parts
+        assert parts["stalled"] == 0.0 and parts["moving"] > 0.0 and parts["bus_stop"] >= 10.0 * stops_per_bus
     assert s["collisions"] == 0 and s["red_light_violations"] == 0
 
 
