@@ -52,6 +52,7 @@ def collect(study: Path) -> list[dict]:
                 "shift": float(cfg.get("offset_shift_s") or 0.0), "bus": b.get("vehicle_id"),
                 "trip_s": b.get("trip_time_s"), "completed": bool(b.get("route_completed")),
                 "stops_at_red": b.get("stops_at_red"), "stalled_s": b.get("stalled_s"),
+                "parts": b.get("trip_time_budget_s"), "red_by_light": b.get("red_light_s_by_light") or {},
             })
     return rows
 
@@ -74,7 +75,7 @@ def pair(rows: list[dict], controller: str, reference: str) -> dict:
 def table(pairs: dict, bound_pct: float) -> tuple[list[str], list[dict], bool]:
     lines, stats, complete = [], [], True
     for (scen, bus), items in sorted(pairs.items()):
-        ratios, cells = [], []
+        ratios, cells, d_moving, d_red, missed = [], [], [], [], 0
         for shift, _seed, r, q in items:
             if not (r["completed"] and q["completed"]) or not r["trip_s"] or not q["trip_s"]:
                 complete = False
@@ -82,14 +83,31 @@ def table(pairs: dict, bound_pct: float) -> tuple[list[str], list[dict], bool]:
                 continue
             pct = 100.0 * (r["trip_s"] / q["trip_s"] - 1.0)
             ratios.append(pct)
-            cells.append(f"{shift:g}: {pct:+.1f} % ({r['trip_s']:.1f}/{q['trip_s']:.1f} s, red {r['stops_at_red']}/{q['stops_at_red']})")
+            where = ""
+            if r["parts"] and q["parts"]:   # cosim.trip_time: moving vs standing at red lights
+                dm = r["parts"]["moving"] - q["parts"]["moving"]
+                dr = r["parts"]["red_light"] - q["parts"]["red_light"]
+                d_moving.append(dm)
+                d_red.append(dr)
+                passed = [k for k, v in r["red_by_light"].items() if v and not q["red_by_light"].get(k)]
+                missed += bool(passed)
+                where = (f"; moving {dm:+.1f} s, at red {dr:+.1f} s"
+                         + (f", stood at red where the reference did not: {', '.join(passed)}" if passed else ""))
+            cells.append(f"{shift:g}: {pct:+.1f} % ({r['trip_s']:.1f}/{q['trip_s']:.1f} s, red {r['stops_at_red']}/{q['stops_at_red']}{where})")
         if ratios:
             mean = sum(ratios) / len(ratios)
             within = sum(p <= bound_pct for p in ratios)
-            stats.append({"scenario": scen, "bus": bus, "mean_pct": round(mean, 2), "max_pct": round(max(ratios), 2),
-                          "min_pct": round(min(ratios), 2), "within": within, "n": len(ratios)})
+            st = {"scenario": scen, "bus": bus, "mean_pct": round(mean, 2), "max_pct": round(max(ratios), 2),
+                  "min_pct": round(min(ratios), 2), "within": within, "n": len(ratios)}
+            extra = ""
+            if d_moving:
+                st.update(moving_delta_s_mean=round(sum(d_moving) / len(d_moving), 2),
+                          red_delta_s_mean=round(sum(d_red) / len(d_red), 2), shifts_red_where_reference_passed=missed)
+                extra = (f"; mean moving {st['moving_delta_s_mean']:+.1f} s, at red {st['red_delta_s_mean']:+.1f} s; "
+                         f"stood at a red the reference passed on {missed}/{len(d_moving)} shifts")
+            stats.append(st)
             lines.append(f"{scen} {bus}: mean {mean:+.1f} %, worst {max(ratios):+.1f} %, best {min(ratios):+.1f} %, "
-                         f"{within}/{len(ratios)} shifts within +{bound_pct:g} %")
+                         f"{within}/{len(ratios)} shifts within +{bound_pct:g} %{extra}")
         lines += ["    " + c for c in cells]
     return lines, stats, complete
 
