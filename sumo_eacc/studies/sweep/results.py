@@ -15,6 +15,7 @@ from ...provenance import atomic_write
 from ..network import DELTA_KEYS, SCHEDULE_COLUMNS, network_columns, schedule_columns
 from ..savings import decompose, fuel_savings_pct, incomplete_reason
 from ...cosim.network import TABLE_KEYS
+from ...cosim.trip_time import PARTS as TRIP_TIME_PARTS
 from .state import read_json, run_state
 from .schema import RUN_KEYS, Study, StudyRun, reference_config, run_id
 
@@ -30,6 +31,9 @@ METRIC_COLUMNS = ("fuel_g", "fuel_l_per_100km", "distance_km", "trip_time_s", "s
 NETWORK_COLUMNS = tuple(f"network.{k}" for k in TABLE_KEYS)
 DELTA_COLUMNS = tuple(f"delta.network.{k}" for k, _ in DELTA_KEYS)
 METRIC_COLUMNS += NETWORK_COLUMNS + DELTA_COLUMNS + SCHEDULE_COLUMNS
+#: the trip time in parts, summed over the run's buses (``trip_time_budget_s``, cosim.trip_time)
+TIME_COLUMNS = tuple(f"time_{p}_s" for p in TRIP_TIME_PARTS)
+METRIC_COLUMNS += TIME_COLUMNS
 #: liveness of a run (summary keys, docs/outputs.md) and why its savings are n/a
 LIVENESS_COLUMNS = ("route_completed", "route_note", "savings_note")
 RESULT_COLUMNS = ("run_id", "status") + RUN_KEYS + METRIC_COLUMNS + LIVENESS_COLUMNS + ("error",)
@@ -64,6 +68,8 @@ def _row(spec: StudyRun, run_dir: Path) -> dict:
         row["solve_ms_median"] = (s.get("solve_ms") or {}).get("median")
         row["solve_ms_p95"] = (s.get("solve_ms") or {}).get("p95")
         row.update(network_columns(s))
+        budget = s.get("trip_time_budget_s") or {}
+        row.update({f"time_{p}_s": budget.get(p) for p in TRIP_TIME_PARTS})
         row["_stops"] = {"buses": [{"vehicle_id": b.get("vehicle_id"), "stop_times": b.get("stop_times")}
                                    for b in s.get("buses") or []]}   # for the schedule delays (not a column)
         row["sim_s"] = meta.get("sim_s")
