@@ -76,6 +76,11 @@ class Sensed:
     next_tls_link: int = -1
     next_tls_state: str = ""
     next_tls_distance_m: float = float("nan")
+    #: when the next light's link is green by its program (s from now; 0: already for the coming
+    #: step; inf: not within the windows), for a fixed-time program; NaN otherwise. SUMO reports the
+    #: state that governed the step just ended, so a light whose red ends now still reads 'r'
+    #: (``Observer.observe``; the supervisor's red rule)
+    next_tls_green_in_s: float = float("nan")
     stop_id: str = ""                    # the next (or current) planned stop
     stop_lane: str = ""
     stop_start_m: float = float("nan")   # lane positions of the stop
@@ -92,6 +97,15 @@ class Sensed:
     junction_vehicle: str = ""             # the foe in the conflict area / the exit's blocker
     junction_id: str = ""
     leader_is_link: bool = False           # the leader crosses/merges in the junction ahead (junction.is_link_leader)
+
+
+def green_in_s(light) -> float:
+    """When ``light`` (a ``spat.LightAhead``) is green by its windows: s from now, 0 when green
+    for the coming step, inf when no green window is known."""
+    for w in light.windows:
+        if w.state == "G" and w.end_s > 0.0:
+            return max(0.0, w.start_s)
+    return math.inf
 
 
 @dataclass
@@ -368,6 +382,9 @@ class Observer:
             bus_stop = BusStopAhead(st.stop_id, float(to_start), float(to_end), st.stop_duration_s)
         lights = self.spat.lights_ahead(self.veh, now_s, self.cfg.lights_range_m)
         lights = self._lines_before_junctions(tuple(lights))
+        st.next_tls_green_in_s = next(
+            (green_in_s(light) for light in lights if light.kind == "tls" and light.exact
+             and light.tls_id == st.next_tls and light.link_index == st.next_tls_link), math.nan)
         if math.isfinite(st.junction_stop_m):
             # first among equals: at a light's own line the junction's stop is the one to keep
             js = JunctionStop(st.junction_stop_m, st.junction_reason, st.junction_vehicle, st.junction_id)

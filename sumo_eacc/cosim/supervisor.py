@@ -8,10 +8,14 @@ to every command of a controlled bus before ``setSpeed`` (``Supervisor.clamp``):
    behind a leader that brakes at its own emergency deceleration b_l, the bus braking at
    b = ``BRAKE_SHARE`` · b_e: v'·dt (Euler) and (v + v')·dt/2 (ballistic) both plus
    v'²/(2b) + b·dt²/8 must fit in C (``v_stop``);
-3. red/amber: once a light ahead is non-green and, at some moment of that non-green interval,
+3. red/amber: once a light ahead is non-green (SUMO's state of the step just ended; a fixed-time
+   light whose program is green for the coming step counts as green,
+   ``Sensed.next_tls_green_in_s`` = 0) and, at some moment of that non-green interval,
    ``spat.could_stop(d, v, COMFORT_DECEL_MPS2)`` held (the amber rule the red-light monitor
-   uses), v' is capped so the bus can still stop ``LINE_MARGIN_M`` before the line with b; a bus
-   caught in the dilemma zone is never forced to brake;
+   uses), v' is capped so the bus can still stop ``LINE_MARGIN_M`` before the line with b, or,
+   at a fixed-time light whose program turns green in ``next_tls_green_in_s``, so that it cannot
+   be at the line before that (``v_before_green``: a green-wave arrival just after the switch is
+   not braked); a bus caught in the dilemma zone is never forced to brake;
 4. junction: where ``observe`` reports a point the bus must not pass (``Sensed.junction_stop_m``
    from ``cosim.junction``: a foe in a conflict area ahead, a blocked exit), v' is capped so the
    bus can still stop ``LINE_MARGIN_M`` before it with b.
@@ -59,6 +63,10 @@ MIN_LEADER_DECEL_MPS2 = 1.0
 #: a stop line more than this further than the one seen the step before is a further line of the
 #: same light (a new approach: the amber rule starts again)
 NEW_LINE_JUMP_M = 1.0
+#: at a fixed-time red the supervisor admits a bus that cannot stop if it cannot reach the line
+#: before the program's green either, its speed growing by at most this per second until then
+#: (``v_before_green``; the MPCs accelerate at up to 1 m/s²)
+RED_ACCEL_BOUND_MPS2 = 1.5
 #: a command within this of a cap is not clamped (m/s): rounding, not a clamp
 CAP_TOL_MPS = 1e-6
 
@@ -87,6 +95,25 @@ def v_stop(C: float, b: float, dt: float, v_now: float = 0.0) -> float:
         return 0.0
     ballistic = b * (-dt / 2.0 + math.sqrt(dt * dt / 4.0 + 2.0 * rest / b))
     return min(euler, ballistic)
+
+
+def v_before_green(C: float, v_now: float, dt: float, green_in_s: float,
+                   accel_mps2: float = RED_ACCEL_BOUND_MPS2) -> float:
+    """Largest v' such that the bus does not cover C before a light turns green in
+    ``green_in_s`` (a whole number of steps, >= dt), even if its speed then grows by
+    ``accel_mps2``·dt in every step until the switch.
+
+    This step covers v'·dt (Euler) or (v_now + v')·dt/2 (ballistic); the τ = green_in − dt
+    seconds after it at most v'τ + a τ²/2 + a τ dt/2 (Euler's whole steps; ballistic covers
+    less). The bound is forward-invariant: v'' = v' + a·dt satisfies it again one step later,
+    so a bus it admits never has to brake for the red; at the switch the rule lets go."""
+    if not math.isfinite(green_in_s):
+        return 0.0
+    tau = max(green_in_s - dt, 0.0)
+    later = 0.5 * accel_mps2 * tau * (tau + dt)
+    euler = (C - later) / (dt + tau)
+    ballistic = (C - later - v_now * dt / 2.0) / (dt / 2.0 + tau)
+    return max(0.0, min(euler, ballistic))
 
 
 class Supervisor:
@@ -133,7 +160,12 @@ class Supervisor:
         if self._last_d is not None and st.next_tls_distance_m > self._last_d + NEW_LINE_JUMP_M:
             self._approach, self._must_stop = None, False   # a further line of the same light
         self._last_d = st.next_tls_distance_m
-        if signal_class(st.next_tls_state) == "G":
+        # green by its fixed-time program for the coming step although SUMO still reports the red
+        # that governed the step just ended (observe.Sensed.next_tls_state_coming): a bus meeting
+        # the green wave's arrival 0.5 s after the switch was clamped 4.3 m before the line as if
+        # it had to stop (paper_corridor_spat TS1 at t = 70.0 s, an emergency brake per approach)
+        green_in = getattr(st, "next_tls_green_in_s", math.nan)
+        if signal_class(st.next_tls_state) == "G" or green_in <= 0.0:
             self._approach, self._must_stop = None, False
             return math.inf, ""
         if self._approach != key:
@@ -142,7 +174,11 @@ class Supervisor:
             self._must_stop = True
         if not self._must_stop:
             return math.inf, ""
-        return v_stop(st.next_tls_distance_m - LINE_MARGIN_M, self.b, dt, v), "red"
+        room = st.next_tls_distance_m - LINE_MARGIN_M
+        cap = v_stop(room, self.b, dt, v)
+        if math.isfinite(green_in):   # fixed-time: it is enough to reach the line after the switch
+            cap = max(cap, v_before_green(room, v, dt, green_in))
+        return cap, "red"
 
 
     def _junction_cap(self, st, v: float, dt: float) -> tuple[float, str]:

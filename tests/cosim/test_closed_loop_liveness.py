@@ -108,3 +108,11 @@ def test_fresh_grid_made_in_the_test(tmp_path, depart):
         s = run(tmp_path, str(d / "t.sumocfg"), "--controller", "hmpc", "--bus", "bus0", "--until", "400",
                 data=data, name=f"run-{data}")
         assert_live_and_complete(s, 2)
+
+
+def test_green_wave_arrivals_need_no_emergency_brake(tmp_path):
+    """The HMPC meets TS1 and TS3 of the SPaT corridor 0.5 s after their switch to green; the
+    supervisor read SUMO's state of the step just ended (still red) and clamped the bus 4.3 m and
+    6.3 m before the lines: two emergency brakes in a run with nothing else to attend to."""
+    s = run(tmp_path, "paper_corridor_spat", "--controller", "hmpc", "--until", "200")
+    assert s["emergency_brakes"] == 0 and s["red_light_violations"] == 0 and s["collisions"] == 0

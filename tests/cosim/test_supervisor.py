@@ -6,7 +6,7 @@ from types import SimpleNamespace
 import pytest
 
 from sumo_eacc.cosim.supervisor import (BRAKE_SHARE, LINE_MARGIN_M, MAX_SPEED_MPS, Supervisor, leader_decel_fn,
-                                        v_stop)
+                                        v_before_green, v_stop)
 
 DT = 0.2
 
@@ -70,6 +70,50 @@ def test_red_cap_only_after_the_bus_could_stop():
     s = Supervisor(7.0, lambda vid: 9.0)
     v, why = s.clamp(sensed(v=10.0, tls="B", state="r", d_tls=26.0), 20.0, DT)
     assert why == "red" and v == pytest.approx(v_stop(26.0 - LINE_MARGIN_M, BRAKE_SHARE * 7.0, DT, 10.0))
+
+
+def _approach(green_in, v=6.54, d=4.26, cmd=6.64):
+    s = Supervisor(7.0, lambda vid: 9.0)
+    s.clamp(sensed(v=7.0, tls="TS1", state="r", d_tls=40.0, next_tls_green_in_s=30.0), 7.0, DT)   # could stop
+    return s.clamp(sensed(v=v, tls="TS1", state="r", d_tls=d, next_tls_green_in_s=green_in), cmd, DT)
+
+
+def test_a_red_whose_fixed_time_program_turns_green_now_is_not_clamped():
+    """SUMO reports the state that governed the step just ended: at the switch the line still
+    reads 'r' while the program (exact, fixed-time) is green for the coming step. The green
+    wave meets it 0.5 s after the switch; it was clamped 4.3 m before the line (paper_corridor_spat,
+    TS1, t = 70.0 s), an emergency brake at every such arrival."""
+    assert _approach(0.0) == (6.64, "")
+    # city_grid bus2 at A1, t = 133.8 s: 7.4 m before the line at 8.6 m/s, green in 0.2 s: it
+    # cannot be at the line before the switch
+    assert _approach(0.2, v=8.57, d=7.43, cmd=8.66) == (8.66, "")
+    # green only in 5 s: it would be at the line in 0.7 s, so it must still be able to stop
+    v, why = _approach(5.0)
+    assert why == "red" and v == pytest.approx(max(v_stop(4.26 - LINE_MARGIN_M, BRAKE_SHARE * 7.0, DT, 6.54),
+                                                   v_before_green(4.26 - LINE_MARGIN_M, 6.54, DT, 5.0)))
+    assert v < 6.2
+    # no fixed-time program (NaN: actuated or unknown) or no green in sight: capped as before
+    for g in (math.nan, math.inf):
+        v, why = _approach(g)
+        assert why == "red" and v == pytest.approx(v_stop(4.26 - LINE_MARGIN_M, BRAKE_SHARE * 7.0, DT, 6.54))
+
+
+@pytest.mark.parametrize("ballistic", [False, True])
+@pytest.mark.parametrize("green_in", [0.4, 1.0, 2.0, 4.0])
+@pytest.mark.parametrize("d0,v0", [(8.0, 8.0), (20.0, 12.0), (30.0, 6.0), (3.0, 4.0)])
+def test_a_bus_admitted_before_a_fixed_time_green_never_reaches_the_line_in_the_red(ballistic, green_in, d0, v0):
+    """A controller that always asks for 3 m/s more, supervised step by step while the program's
+    red lasts: the bus is never at or past the line before the switch (Euler and ballistic
+    updates), and once admitted it is never braked harder than its physics rule allows."""
+    s = Supervisor(7.0, lambda vid: 9.0)
+    s.clamp(sensed(v=v0, tls="A", state="r", d_tls=200.0, next_tls_green_in_s=60.0), v0, DT)   # could stop
+    d, v, g = d0, v0, green_in
+    while g > 1e-9:
+        v_new, _ = s.clamp(sensed(v=v, tls="A", state="r", d_tls=d, next_tls_green_in_s=g), v + 3.0, DT)
+        d -= (v + v_new) * DT / 2.0 if ballistic else v_new * DT
+        v, g = v_new, round(g - DT, 9)
+        assert d >= LINE_MARGIN_M - 1e-9 or g <= 1e-9   # at the line only once the program is green
+        assert d > 0.0
 
 
 def test_junction_rule_caps_before_the_point_and_further_rules_plug_in():
