@@ -213,18 +213,19 @@ def trip_time_markdown(rows: list[dict]) -> list[str]:
     L = [f"Trip time against the `{SCHEDULE_PEER}` peer's same bus, and where the difference goes (s; positive = "
          "longer than the peer; the parts sum to the difference; docs/outputs.md, `trip_time_budget_s`):", "",
          "| controller | bus | trip [s] | peer [s] | difference | " + " | ".join(h for _, h in TRIP_TIME_PARTS)
-         + " | red lights the peer passed without standing |",
-         "|---|---|---:|---:|---:|" + "---:|" * len(TRIP_TIME_PARTS) + "---|"]
+         + " | red lights the peer passed without standing | red lights this bus passed, the peer stood at |",
+         "|---|---|---:|---:|---:|" + "---:|" * len(TRIP_TIME_PARTS) + "---|---|"]
     for r in have:
         for b in r["trip_time_vs_peer"]["buses"]:
             if b["delta_s"] is None:
                 L.append(f"| {r['controller']} | {b['vehicle_id']} | {_num(b['trip_time_s'])} | "
-                         f"{_num(b['peer_trip_time_s'])} | n/a (route not completed) |" + " |" * (len(TRIP_TIME_PARTS) + 1))
+                         f"{_num(b['peer_trip_time_s'])} | n/a (route not completed) |" + " |" * (len(TRIP_TIME_PARTS) + 2))
                 continue
             red = ", ".join(f"{k} {v:.1f} s" for k, v in b["red_passed_by_peer"].items()) or "none"
+            mine = ", ".join(f"{k} {v:.1f} s" for k, v in (b.get("red_passed_by_me") or {}).items()) or "none"
             L.append(f"| {r['controller']} | {b['vehicle_id']} | {_num(b['trip_time_s'])} | {_num(b['peer_trip_time_s'])} | "
                      f"{b['delta_s']:+.1f} s ({b['delta_pct']:+.1f} %) | "
-                     + " | ".join(f"{b['parts_delta_s'][k]:+.1f}" for k, _ in TRIP_TIME_PARTS) + f" | {red} |")
+                     + " | ".join(f"{b['parts_delta_s'][k]:+.1f}" for k, _ in TRIP_TIME_PARTS) + f" | {red} | {mine} |")
     return L + [""]
 
 

@@ -12,7 +12,9 @@
   its trip time against the ``peer``'s same bus, and the difference in the parts of
   ``cosim.trip_time`` (moving, at bus stops, at red lights, junction, queue, stalled, start-up):
   how much of it is slower driving and how much waiting. ``red_passed_by_peer`` lists the lights
-  where this bus stood at red (seconds) and the peer's bus never stood at red.
+  where this bus stood at red (seconds) and the peer's bus never stood at red;
+  ``red_passed_by_me`` the lights where the peer's bus stood at red (its seconds) and this one
+  never did.
 * ``t_interval(deltas)`` — mean and two-sided 95 % Student-t confidence interval of paired
   differences (one per seed), ``mean ± t(0.975, n−1) · sd / √n``; no interval below two pairs.
 """
@@ -92,6 +94,10 @@ def schedule_columns(peer: dict | None, other: dict | None) -> dict:
             "schedule_stops_matched": d["stops_matched"]}
 
 
+def _round(x: float) -> float:
+    return float(f"{x:.9g}")   # the precision of summary.json: no float noise in compare.json
+
+
 def trip_time_against(peer: dict, other: dict) -> dict:
     """Trip time and its parts of ``other``'s buses against the ``peer`` run's same bus (module
     doc); summaries (``summary.json``) with ``buses[i].trip_time_budget_s``. Buses that did not
@@ -107,15 +113,16 @@ def trip_time_against(peer: dict, other: dict) -> dict:
         complete = b.get("route_completed") is True and pb.get("route_completed") is True
         row = {"vehicle_id": b["vehicle_id"], "complete": complete, "trip_time_s": b.get("trip_time_s"),
                "peer_trip_time_s": pb.get("trip_time_s"), "delta_s": None, "delta_pct": None, "parts_delta_s": None,
-               "red_passed_by_peer": None}
+               "red_passed_by_peer": None, "red_passed_by_me": None}
         mine, theirs = b.get("trip_time_budget_s"), pb.get("trip_time_budget_s")
         if complete and mine and theirs and _num(pb.get("trip_time_s")):
-            row["delta_s"] = _num(b["trip_time_s"]) - _num(pb["trip_time_s"])
-            row["delta_pct"] = 100.0 * row["delta_s"] / _num(pb["trip_time_s"])
-            row["parts_delta_s"] = {p: (mine.get(p) or 0.0) - (theirs.get(p) or 0.0) for p in PARTS}
+            row["delta_s"] = _round(_num(b["trip_time_s"]) - _num(pb["trip_time_s"]))
+            row["delta_pct"] = _round(100.0 * row["delta_s"] / _num(pb["trip_time_s"]))
+            row["parts_delta_s"] = {p: _round((mine.get(p) or 0.0) - (theirs.get(p) or 0.0)) for p in PARTS}
             peer_red = pb.get("red_light_s_by_light") or {}
-            row["red_passed_by_peer"] = {k: v for k, v in (b.get("red_light_s_by_light") or {}).items()
-                                         if k and not peer_red.get(k)}
+            my_red = b.get("red_light_s_by_light") or {}
+            row["red_passed_by_peer"] = {k: v for k, v in my_red.items() if k and not peer_red.get(k)}
+            row["red_passed_by_me"] = {k: v for k, v in peer_red.items() if k and not my_red.get(k)}
         out.append(row)
     return {"buses": out}
 

@@ -82,7 +82,7 @@ def _summary(vid, trip, parts, red=None, completed=True):
 
 def test_against_a_peer_splits_the_difference_and_names_the_reds_the_peer_passed():
     peer = {"buses": [_summary("bus0", 260.0, {"moving": 170.0, "bus_stop": 50.0, "red_light": 40.0}, {"C2": 14.0}),
-                      _summary("bus1", 250.0, {"moving": 200.0, "bus_stop": 50.0}),
+                      _summary("bus1", 250.0, {"moving": 180.0, "bus_stop": 50.0, "red_light": 20.0}, {"D3": 20.0}),
                       _summary("bus2", 250.0, {"moving": 200.0, "bus_stop": 50.0})]}
     mine = {"buses": [_summary("bus0", 330.0, {"moving": 200.0, "bus_stop": 52.0, "red_light": 78.0},
                                {"C1": 26.0, "C2": 52.0}),
@@ -95,6 +95,9 @@ def test_against_a_peer_splits_the_difference_and_names_the_reds_the_peer_passed
     assert b0["parts_delta_s"]["moving"] == pytest.approx(30.0)
     assert b0["parts_delta_s"]["red_light"] == pytest.approx(38.0)
     assert b0["red_passed_by_peer"] == {"C1": 26.0}          # C2: the peer stood there too
+    assert b0["red_passed_by_me"] == {}
+    assert t["bus1"]["red_passed_by_me"] == {"D3": 20.0}       # the peer stood there, this bus did not
+    assert t["bus1"]["parts_delta_s"]["red_light"] == pytest.approx(-20.0)
     assert t["bus1"]["delta_s"] == pytest.approx(-10.0) and t["bus1"]["red_passed_by_peer"] == {}
     # an incomplete route is listed, never compared
     assert t["bus2"]["complete"] is False and t["bus2"]["delta_s"] is None
@@ -102,4 +105,5 @@ def test_against_a_peer_splits_the_difference_and_names_the_reds_the_peer_passed
                                        {"controller": "sumo", "trip_time_vs_peer": trip_time_against(peer, peer)}]))
     assert "| hmpc | bus0 | 330.0 | 260.0 | +70.0 s (+26.9 %) | +30.0 | +2.0 | +38.0 |" in md
     assert "C1 26.0 s" in md and "n/a (route not completed)" in md
+    assert "| none | D3 20.0 s |" in md
     assert "| sumo |" not in md   # the peer against itself is not a row
