@@ -142,8 +142,9 @@ def _resolve_source(path_or_sumocfg) -> Path:
         if candidate.exists():
             p = candidate
     if not p.exists():
-        raise InputError(f"scenario not found: {p} (give a scenario folder, a scenario.toml, a .sumocfg or a "
-                         f"network name: {', '.join(sorted(d.name for d in NETWORKS_DIR.iterdir() if (d / TOML_NAME).is_file()))})")
+        names = sorted(d.name for d in NETWORKS_DIR.iterdir() if (d / TOML_NAME).is_file()) if NETWORKS_DIR.is_dir() else []
+        raise InputError(f"scenario not found: {p} (give a scenario folder, a scenario.toml, a .sumocfg"
+                         + (f" or a network name: {', '.join(names)})" if names else ")"))
     if p.is_dir():
         toml = p / TOML_NAME
         if toml.is_file():

@@ -161,7 +161,7 @@ class Supervisor:
             self._approach, self._must_stop = None, False   # a further line of the same light
         self._last_d = st.next_tls_distance_m
         # green by its fixed-time program for the coming step although SUMO still reports the red
-        # that governed the step just ended (observe.Sensed.next_tls_state_coming): a bus meeting
+        # that governed the step just ended (``Sensed.next_tls_green_in_s`` = 0): a bus meeting
         # the green wave's arrival 0.5 s after the switch was clamped 4.3 m before the line as if
         # it had to stop (paper_corridor_spat TS1 at t = 70.0 s, an emergency brake per approach)
         green_in = getattr(st, "next_tls_green_in_s", math.nan)

@@ -36,10 +36,7 @@ import pandas as pd
 from . import liveness
 
 PARTS = ("moving", "bus_stop", "red_light", "junction", "queue", "stalled", "start_up")
-
-
-def _round(x: float) -> float:
-    return float(f"{x:.9g}")
+_round = liveness._f   # the summary's 9 significant digits
 
 
 def trip_time_budget(df: pd.DataFrame, dt: float, config: dict | None = None) -> dict:
