@@ -68,10 +68,10 @@ def main(args) -> int:
     res = run_compare(args.scenario, controllers, out, horizon=horizon, reference=ref, until_s=until,
                       solver=args.solver, prediction=args.prediction, workers=workers, log=console.info,
                       start_stop=args.start_stop, buses=args.buses, seed=seed)
-    from ..studies.compare import network_markdown, schedule_markdown
+    from ..studies.compare import network_markdown, schedule_markdown, trip_time_markdown
 
     print(markdown_table(res["rows"]))
-    for line in network_markdown(res["rows"]) + schedule_markdown(res["rows"]):
+    for line in network_markdown(res["rows"]) + schedule_markdown(res["rows"]) + trip_time_markdown(res["rows"]):
         print(line)
     for r in res["rows"]:
         if r.get("needs_attention"):   # the rows sumo-eacc run's summary marks <--

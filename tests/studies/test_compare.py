@@ -223,6 +223,12 @@ def test_compare_short_run_sumo_and_baseline_then_reuse(tmp_path):
     assert "Network, all vehicles" in md and "network.fuel_hbefa_g" in (out / "compare.csv").read_text()
     assert "n/a (sumo: bus did not complete its route" in md and "Runs that did not complete" in md
     assert "WARNING baseline: bus did not complete its route" in p.stdout
+    # each bus's trip time against the sumo peer's, printed and in compare.md; an incomplete
+    # route is listed, never compared (cosim.trip_time, studies.network.trip_time_against)
+    for text in (p.stdout, md):
+        assert "Trip time against the `sumo` peer's same bus" in text and "| baseline | bus |" in text
+        assert "n/a (route not completed)" in text
+    assert rows["baseline"]["trip_time_vs_peer"]["buses"][0]["delta_s"] is None
     mtimes = {c: (out / "runs" / c / "summary.json").stat().st_mtime_ns for c in ("sumo", "baseline")}
     p2 = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
     assert p2.returncode == 0, p2.stderr
