@@ -124,10 +124,10 @@ def _route_text(s: dict) -> str:
 
 def _budget_text(s: dict) -> str:
     """The parts of the trip time (``trip_time_budget_s``, cosim.trip_time), nonzero ones only."""
+    from ..cosim.trip_time import PART_LABELS
+
     b = s.get("trip_time_budget_s") or {}
-    names = (("moving", "moving"), ("bus_stop", "at stops"), ("red_light", "at red lights"), ("junction", "junction"),
-             ("queue", "queue"), ("stalled", "stalled"), ("start_up", "start-up"))
-    return ", ".join(f"{label} {b[k]:.1f}" for k, label in names if b.get(k)) + " s" if b else "n/a"
+    return ", ".join(f"{label} {b[k]:.1f}" for k, label in PART_LABELS.items() if b.get(k)) + " s" if b else "n/a"
 
 
 def summary_table(s: dict) -> str:

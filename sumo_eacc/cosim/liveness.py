@@ -124,16 +124,16 @@ def standing_reasons(df: pd.DataFrame, d_max_m: float = DEFAULT_D_MAX_M,
 
 
 def stalled_mask(df: pd.DataFrame, dt: float, d_max_m: float = DEFAULT_D_MAX_M,
-                 h_c_s: float = DEFAULT_H_C_S) -> np.ndarray:
+                 h_c_s: float = DEFAULT_H_C_S, why: dict[str, np.ndarray] | None = None) -> np.ndarray:
     """Rows (of ONE vehicle, in time order) where the bus stands with nothing to wait for, after
-    the reaction allowance."""
+    the reaction allowance; ``why``: its ``standing_reasons`` if the caller has them already."""
     n = len(df)
     if n == 0:
         return np.zeros(0, dtype=bool)
     speed = np.asarray(_col(df, "speed_mps", np.nan), dtype=float)
     standing = np.isfinite(speed) & (speed < HALT_MPS)
     required = np.zeros(n, dtype=bool)
-    for m in standing_reasons(df, d_max_m, h_c_s).values():
+    for m in (why if why is not None else standing_reasons(df, d_max_m, h_c_s)).values():
         required |= m
     candidate = standing & ~required
     t = np.asarray(_col(df, "time_s", np.nan), dtype=float)

@@ -36,6 +36,9 @@ import pandas as pd
 from . import liveness
 
 PARTS = ("moving", "bus_stop", "red_light", "junction", "queue", "stalled", "start_up")
+#: the parts as tables and the console name them
+PART_LABELS = {"moving": "moving", "bus_stop": "at stops", "red_light": "at red lights", "junction": "junction",
+               "queue": "queue", "stalled": "stalled", "start_up": "start-up"}
 _round = liveness._f   # the summary's 9 significant digits
 
 
@@ -50,7 +53,7 @@ def trip_time_budget(df: pd.DataFrame, dt: float, config: dict | None = None) ->
     speed = np.asarray(df["speed_mps"], dtype=float) if "speed_mps" in df else np.full(n, np.nan)
     standing = np.isfinite(speed) & (speed < liveness.HALT_MPS)
     why = liveness.standing_reasons(df, d_max, h_c)
-    stalled = liveness.stalled_mask(df, dt, d_max, h_c)
+    stalled = liveness.stalled_mask(df, dt, d_max, h_c, why)
     masks = {
         "bus_stop": why["dwell"] | why["stop"],
         "red_light": why["light"],

@@ -32,6 +32,7 @@ from ..provenance import atomic_write, versions, versions_line, write_json
 from .attention import attention
 from .registry import CONTROLLERS, PEERS  # the one registry of controller names (peers: SUMO drives)
 from .runs import Runner, RunSpec, execute_runs
+from ..cosim.trip_time import PART_LABELS
 from .network import network_columns, schedule_columns, schedule_delays, trip_time_against
 from .savings import decompose, fuel_savings_pct, incomplete_reason
 
@@ -200,8 +201,7 @@ def schedule_markdown(rows: list[dict]) -> list[str]:
     return L + [""]
 
 
-TRIP_TIME_PARTS = (("moving", "moving"), ("bus_stop", "at stops"), ("red_light", "at red lights"),
-                   ("junction", "junction"), ("queue", "queue"), ("stalled", "stalled"), ("start_up", "start-up"))
+TRIP_TIME_PARTS = tuple(PART_LABELS.items())   # (part, column heading), cosim.trip_time
 
 
 def trip_time_markdown(rows: list[dict]) -> list[str]:
