@@ -21,6 +21,12 @@ from .resistance import AeroLinearization, aero_force_N, aero_linearization, gra
 LIGHT_LOAD_ACCEL_MPS2 = 0.2
 #: scan step of the light-load gear table (a change closer than this to another is missed)
 GEAR_TABLE_STEP_MPS = 0.01
+#: Kickdown (``BusModel.kickdown_gears``): a horizon step whose demand reaches this share of its
+#: light-load gear's traction limit is planned in the gear a full-throttle demand selects ...
+KICKDOWN_ON_SHARE = 0.95
+#: ... and a step already planned kicked down stays so while its demand is above this share of
+#: the light-load gear's limit (hysteresis: no gear toggling between successive plans).
+KICKDOWN_HOLD_SHARE = 0.85
 
 
 @dataclass(eq=False)
@@ -92,6 +98,56 @@ class BusModel:
                 g[direct] = self._gears_by_rule(v[direct])
             return g
         return self._gears_by_rule(v)
+
+    def kickdown_gear(self, v_mps, accel_mps2: float) -> np.ndarray:
+        """The gear an automatic selects at full throttle at v: the lowest-fuel gear that delivers
+        the traction for ``accel_mps2`` on a flat road (the bus's acceleration limit), else the
+        gear with the most traction there (vectorized, 0-based)."""
+        p = self.params
+        v = np.maximum(np.asarray(v_mps, float), 0.0)
+        need = rolling_force_N(p, 0.0) + aero_force_N(p, v) + p.equivalent_mass_kg * float(accel_mps2)
+        g = self.gears_for(v, need)
+        strongest = np.argmax(max_traction_N(p, self.engine, v), axis=0)
+        return np.where(g >= 0, g, strongest).astype(int)
+
+    def kickdown_gears(self, v_mps, demand_N, accel_mps2: float, kicked=None, v_end_mps=None):
+        """Load-dependent gears for MPC horizon steps: (gears, kicked, traction limit [N]).
+
+        The light-load rule (:meth:`gears_for_speeds`) upshifts to 4th gear at 6.4 m/s, where the
+        gear's 10.8 kN capped a plan at 0.66 m/s² although the bus has 1.0 m/s² up to 10 m/s in
+        a lower gear (the gear regions of the paper's Fig. 3 divide the (v, F_t) map: a high
+        demand lies in a lower gear's region). Where the demand ``demand_N`` (the previous plan's
+        traction at that step) reaches ``KICKDOWN_ON_SHARE`` of the rule gear's limit -- or
+        ``KICKDOWN_HOLD_SHARE`` where ``kicked`` says the step was kicked down already -- the step
+        gets :meth:`kickdown_gear` and, as its limit, that gear's full-load traction over the
+        step: the least at v, at ``v_end_mps`` (the fastest the step can end; default v) and
+        between them (the fit's F_t,max is the largest of the whole region, and the accounting
+        charges a step at its mean speed: the traction at the start speed alone let 212 steps of
+        a city_grid run ask up to 3 % more than the engine has); elsewhere the rule gear and its
+        fit's F_t,max. Arrays of the shape of ``v_mps``."""
+        v = np.maximum(np.asarray(v_mps, float), 0.0)
+        f = np.asarray(demand_N, float)
+        rule = self.gears_for_speeds(v)
+        limit = np.array([self.gears[int(g)].ft_max_N for g in rule], float)
+        share = np.full(v.shape, KICKDOWN_ON_SHARE)
+        if kicked is not None:
+            share = np.where(np.asarray(kicked, bool), KICKDOWN_HOLD_SHARE, share)
+        want = f >= share * limit
+        gears, out = rule.copy(), limit.copy()
+        if want.any():
+            kd = self.kickdown_gear(v[want], accel_mps2)
+            v_end = v if v_end_mps is None else np.maximum(np.asarray(v_end_mps, float), v)
+            cols = np.arange(kd.size)
+            full = np.min([max_traction_N(self.params, self.engine, vv[want])[kd, cols]
+                           for vv in (v, 0.5 * (v + v_end), v_end)], axis=0)
+            fit_max = np.array([self.gears[int(g)].ft_max_N for g in kd], float)
+            cap = np.minimum(full, fit_max)
+            better = cap > limit[want]
+            idx = np.flatnonzero(want)[better]
+            gears[idx], out[idx] = kd[better], cap[better]
+            want = np.zeros(v.shape, bool)
+            want[idx] = True
+        return gears, want, out
 
     def _speed_gear_table(self):
         """(change speeds, gear on each interval, top speed, tolerance) of the light-load gear

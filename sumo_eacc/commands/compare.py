@@ -25,6 +25,10 @@ def add_arguments(parser):
     parser.add_argument("--start-stop", default=None, metavar="off|on",
                         help="engine-stop policy of the fuel accounting, the same for every controller "
                              "(default off: an engine that is on idles while standing; see sumo-eacc run --help)")
+    parser.add_argument("--drive", default=None, metavar="eco|punctual",
+                        help="driving style of the MPCs: 'eco' (default, the paper's HMPC) or 'punctual': planned stops "
+                             "at 3 m/s², 10x the speed-tracking weight, kickdown launches, green-wave arrivals down to "
+                             "0.5 s before the amber; SUMO's driver's trip time for more fuel (docs/studies.md)")
     parser.add_argument("--until", default=None, metavar="S", help="simulation end time in s (default: scenario)")
     parser.add_argument("--buses", default=None, metavar="all|line:ID[,ID]",
                         help="the buses every controller drives (as sumo-eacc run --buses; default: the scenario's)")
@@ -55,6 +59,9 @@ def main(args) -> int:
     if ref is not None and ref not in controllers:
         raise InputError(f"--reference {args.reference!r} is not among --controllers {','.join(controllers)}")
     fuel_accounting(args.start_stop)   # the policy names of bus.fuel (one rule with run)
+    from ..mpc.settings import with_drive_style
+
+    with_drive_style({}, args.drive)   # the style names of mpc.settings (one rule with run)
     if args.out is None:
         from ..scenario import load_scenario
 
@@ -67,7 +74,7 @@ def main(args) -> int:
 
     res = run_compare(args.scenario, controllers, out, horizon=horizon, reference=ref, until_s=until,
                       solver=args.solver, prediction=args.prediction, workers=workers, log=console.info,
-                      start_stop=args.start_stop, buses=args.buses, seed=seed)
+                      start_stop=args.start_stop, buses=args.buses, seed=seed, drive=args.drive)
     from ..studies.compare import network_markdown, schedule_markdown, trip_time_markdown
 
     print(markdown_table(res["rows"]))

@@ -46,6 +46,10 @@ def add_arguments(parser):
     parser.add_argument("--spat", default=None, metavar="full|current",
                         help="the HMPC's traffic-light information: 'full' future phases and green wave (default) "
                              "or 'current' phase of the next light only (the SPaT ablation)")
+    parser.add_argument("--drive", default=None, metavar="eco|punctual",
+                        help="driving style of the MPCs: 'eco' (default, the paper's HMPC) or 'punctual': planned stops "
+                             "at 3 m/s², 10x the speed-tracking weight, kickdown launches, green-wave arrivals down to "
+                             "0.5 s before the amber; SUMO's driver's trip time for more fuel (docs/studies.md)")
     parser.add_argument("--until", default=None, metavar="S", help="simulation end time in s (default: scenario)")
     grp = parser.add_mutually_exclusive_group()
     grp.add_argument("--bus", default=None, metavar="ID",
@@ -94,7 +98,7 @@ def request(args):
         begin_s=args.begin, sumo_args=tuple(split_sumo_args(args.sumo_args, getattr(args, "sumo_trailing", ()))),
         sumo_outputs=args.sumo_output, sumo_output_format=args.sumo_output_format, gui=args.gui,
         start_stop=args.start_stop, fuel_cutoff=args.fuel_cutoff, restart_fuel_g=args.restart_fuel_g,
-        spat=args.spat, mass_kg=args.mass_kg, out_dir=args.out, progress=not args.quiet, workers=args.workers,
+        spat=args.spat, drive=args.drive, mass_kg=args.mass_kg, out_dir=args.out, progress=not args.quiet, workers=args.workers,
         sumo_warnings=getattr(args, "verbose", 0) > 0, network=args.network, command=command)
 
 

@@ -188,6 +188,8 @@ class MPCController:
     # ------------------------------------------------------------------------------------------
     def reset(self) -> None:
         self.prev_plan: Plan | None = None
+        self.prev_kicked: np.ndarray | None = None  # the steps of prev_plan planned kicked down
+        self._kicked: np.ndarray | None = None
         self.plan_age = 0
         self.n_applied = 1.0
         self.f_applied_kN = 0.0
@@ -240,8 +242,9 @@ class MPCController:
             # paper's model stands: rolling and uphill resistance at v = 0, so a standing bus
             # holds itself with traction and its engine stays on (as the accounting idles it).
             resist_kN = np.where(prev_v[:-1] < STANDSTILL_MPS, np.minimum(resist_kN, 0.0), resist_kN)
-        gears = self.model.gears_for_speeds(prev_v[:-1])
+        gears, kicked, ft_max_N = self._gears(prev_v)
         g = gear_arrays(self.model.gears, gears)
+        g["ft_max_kN"] = ft_max_N / 1000.0
 
         stop, v_ref, mode, self.amber_stop = stop_target(s, self.switching, obs, v_cap, self.amber_stop)
         leader = obs.leader
@@ -284,6 +287,34 @@ class MPCController:
         if self.problem.shape.power_form == "qp":
             self._seed_cuts(inst, prev_v, g)
         return inst, mode, stop, float(min(v_ref, v_cap))
+
+    def _gears(self, prev_v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The gear of each horizon step at the previous plan's speeds: (0-based gears, kicked
+        down, traction limit [N]). ``gear_prediction = "light-load"``: the rule's gear and its
+        fit's F_t,max; ``"kickdown"``: kicked down where the previous plan's traction there
+        reached its gear's limit (``BusModel.kickdown_gears``; without a previous plan: the rule)."""
+        N = self.horizon
+        if self.settings.gear_prediction == "light-load":
+            gears = self.model.gears_for_speeds(prev_v[:-1])
+            self._kicked = np.zeros(N, bool)
+            return gears, self._kicked, np.array([self.model.gears[int(g)].ft_max_N for g in gears], float)
+        demand = np.zeros(N)
+        kicked = np.zeros(N, bool)
+        if self.prev_plan is not None:
+            tail = 1000.0 * np.asarray(self.prev_plan.traction_kN[self.plan_age + 1:], float)[:N]
+            demand[: tail.size] = tail
+            if tail.size and tail.size < N:
+                demand[tail.size:] = tail[-1]
+            if self.prev_kicked is not None:
+                old = np.asarray(self.prev_kicked[self.plan_age + 1:], bool)[:N]
+                kicked[: old.size] = old
+                if old.size and old.size < N:
+                    kicked[old.size:] = old[-1]
+        a_max, dt = self.settings.max_accel_mps2, self.settings.dt_s
+        gears, kicked, ft_max_N = self.model.kickdown_gears(prev_v[:-1], demand, a_max, kicked=kicked,
+                                                            v_end_mps=prev_v[1:] + a_max * dt)
+        self._kicked = kicked
+        return gears, kicked, ft_max_N
 
     def _gap_relief(self, v0: float, d0: float, vp: np.ndarray, resist_kN: np.ndarray,
                     leader: LeaderObs | None = None) -> np.ndarray | None:
@@ -476,6 +507,7 @@ class MPCController:
             plan, level = self._fallback(obs, inst)
         else:
             self.prev_plan, self.plan_age = plan, 0
+            self.prev_kicked = self._kicked
         v1 = float(max(plan.v_mps[1], 0.0))
         engine_on = bool(plan.engine_on[0] > 0.5)
         self.n_applied = 1.0 if engine_on else 0.0
@@ -512,6 +544,7 @@ class MPCController:
         if res.usable:
             plan = self.fallback_problem.plan(res.group)
             self.prev_plan, self.plan_age = plan, 0
+            self.prev_kicked = self._kicked
             return plan, 2
         self.prev_plan = None
         return self._safe_stop_plan(obs, inst), 3

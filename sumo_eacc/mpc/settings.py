@@ -69,6 +69,13 @@ class MPCSettings:
     set_speed_mps: float | None = None  # driver's set speed; None = the speed limit
     green_wave_min_speed_mps: float = spat.DEFAULT_V_MIN_MPS  # 4 m/s
     green_wave_choice: str = "fastest"  # spat.GREEN_WAVE_CHOICES; "slowest" = the paper's v_ref,min
+    #: the gear of each horizon step: "light-load" = the rule's gear at the predicted speed (our
+    #: reading of the paper); "kickdown" = a lower gear where the previous plan asked its gear's
+    #: full traction (``BusModel.kickdown_gears``; faster launches, more fuel: docs/studies.md)
+    gear_prediction: str = "light-load"
+    #: the green wave plans to cross a light at least this long before its green ends (amber or
+    #: red); spat.DEFAULT_MARGIN_S
+    green_wave_margin_s: float = spat.DEFAULT_MARGIN_S
     #: the HMPC's traffic-light information: "full" SPaT (future phases, green wave) or "current"
     #: (only the current phase of the next light, as the baseline: the SPaT ablation)
     spat: str = "full"
@@ -131,6 +138,8 @@ class MPCSettings:
                 raise InputError(f"{name} must be >= 0 and finite, got {value}")
         if self.d_max_m + 1e-9 < self.d_min_m or self.h_c_s + 1e-9 < self.h_s_s:
             raise InputError("the desired gap (d_max, h_c) must not be below the safe gap (d_min, h_s)")
+        if not 0.0 <= self.green_wave_margin_s <= 10.0:
+            raise InputError(f"green_wave_margin_s must be in [0, 10] s, got {self.green_wave_margin_s}")
         if self.comfort_decel_mps2 > self.max_brake_decel_mps2:
             raise InputError("comfort_decel_mps2 must not exceed max_brake_decel_mps2")
         if self.solver_time_limit_ms is not None and not 0.1 <= self.solver_time_limit_ms <= 600_000:
@@ -140,7 +149,8 @@ class MPCSettings:
         if self.restart_fuel_g is not None and not 0.0 <= self.restart_fuel_g <= 100.0:
             raise InputError(f"restart_fuel_g must be in [0, 100] g, got {self.restart_fuel_g}")
         for name, choices in (("spat", ("full", "current")), ("green_wave_choice", ("fastest", "slowest")),
-                              ("start_stop", ("off", "on")), ("aero", ("fitted", "paper"))):
+                              ("start_stop", ("off", "on")), ("aero", ("fitted", "paper")),
+                              ("gear_prediction", ("light-load", "kickdown"))):
             value = getattr(self, name)
             if value not in choices:
                 raise InputError(f"{name} must be {' or '.join(repr(c) for c in choices)}, got {value!r}")
@@ -173,3 +183,33 @@ class MPCSettings:
     def to_dict(self) -> dict:
         """All fields (``solver_options`` as a table) and the derived ``solver_mode``."""
         return {**dataclasses.asdict(self), "solver_mode": self.solver_mode}
+
+
+#: Driving styles (``sumo-eacc run/compare --drive``): MPCSettings overrides on top of the
+#: scenario's [controller] block. "eco" is the default HMPC (our reading of the paper).
+#: "punctual" drives for SUMO's driver's trip time at the price of fuel: planned stops at the
+#: brake limit (3 m/s², SUMO's driver 3.5), ten times the speed-tracking weight ζ6, kickdown
+#: launches and green-wave arrivals down to 0.5 s before the amber (docs/studies.md, *Trip
+#: time over the phase of the lights*; issue 15 item 5).
+DRIVE_STYLES = {
+    "eco": {},
+    "punctual": {"comfort_decel_mps2": 3.0, "weights": {"speed_ref_mps2": 30.0},
+                 "gear_prediction": "kickdown", "green_wave_margin_s": 0.5},
+}
+
+
+def with_drive_style(overrides: dict, drive: str | None) -> dict:
+    """``overrides`` with the style's settings on top (``weights`` merged key by key)."""
+    if drive is None:
+        return dict(overrides)
+    if drive not in DRIVE_STYLES:
+        raise InputError(f"--drive must be {' or '.join(repr(k) for k in DRIVE_STYLES)}, got {drive!r}")
+    out = dict(overrides)
+    for key, value in DRIVE_STYLES[drive].items():
+        if key == "weights":
+            old = out.get("weights") or {}
+            old = dataclasses.asdict(old) if dataclasses.is_dataclass(old) else dict(old)
+            out["weights"] = {**old, **value}
+        else:
+            out[key] = value
+    return out

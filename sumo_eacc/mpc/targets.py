@@ -67,7 +67,7 @@ def stop_target(s: MPCSettings, switching: bool, obs: Observation, v_cap: float,
         before_stop = [light for light in lights if bs is None or light.distance_m < bs.distance_to_start_m]
         if before_stop:
             gw = spat.green_wave_speed(before_stop, s.green_wave_min_speed_mps, v_cap, set_speed,
-                                        choice=s.green_wave_choice)
+                                        choice=s.green_wave_choice, margin_s=s.green_wave_margin_s)
             v_ref = gw.v_ref_mps
             tag = "green-wave" if gw.feasible else "plan-stop"
             if not gw.feasible and gw.stop_at is not None and gw.stop_at.kind != "bus_stop" \

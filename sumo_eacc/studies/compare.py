@@ -345,7 +345,8 @@ def compare_plots(traces: dict[str, object], scenario, out_dir: Path, title: str
 def run_compare(scenario_arg: str, controllers: list[str], out_dir: Path, horizon: int | None = None,
                 reference: str | None = None, until_s: float | None = None, solver: str | None = None,
                 prediction: str | None = None, workers: int = 2, runner: Runner | None = None,
-                log=None, start_stop: str | None = None, buses: str | None = None, seed: int = 42) -> dict:
+                log=None, start_stop: str | None = None, buses: str | None = None, seed: int = 42,
+                drive: str | None = None) -> dict:
     """Run (or reuse) every controller, write ``compare.md``, ``compare.csv``, ``compare.json``
     and the plots into ``out_dir``; returns the compare.json content."""
     from ..cosim.record import read_trace
@@ -363,7 +364,7 @@ def run_compare(scenario_arg: str, controllers: list[str], out_dir: Path, horizo
         specs.append(RunSpec(name=c, scenario=str(scenario.source), controller=c, horizon=horizon if mpc else None,
                              prediction=prediction if mpc else None, solver=solver if mpc else None,
                              until_s=until_s, start_stop=start_stop, buses=buses, seed=seed,
-                             purpose=f"{scenario.name} / {c}"))
+                             drive=drive if mpc else None, purpose=f"{scenario.name} / {c}"))
     outcomes = execute_runs(specs, out_dir / "runs", workers=workers, runner=runner, log=log)
     rows, traces, failed, summaries = [], {}, [], {}
     for s in specs:

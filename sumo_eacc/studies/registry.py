@@ -28,7 +28,7 @@ HORIZON_RANGE = (2, 60)
 #: (min, max) bus test mass in kg: ``BusParams``'s plausible range
 MASS_RANGE_KG = BusParams._LIMITS["mass_kg"]
 #: run options that only the MPC controllers have (a peer refuses them)
-MPC_ONLY_OPTIONS = ("horizon", "prediction", "solver", "solver_time_limit_ms", "realtime", "spat")
+MPC_ONLY_OPTIONS = ("horizon", "prediction", "solver", "solver_time_limit_ms", "realtime", "spat", "drive")
 #: CVXPY solvers ``mpc.controller`` resolves by name besides the ``mpc.solvers`` tables
 _CVXPY_ONLY = ("DAQP", "HIGHS", "ECOS")
 

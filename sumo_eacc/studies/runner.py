@@ -112,6 +112,7 @@ class RunRequest:
     fuel_cutoff: float | str | None = None
     restart_fuel_g: float | None = None
     spat: str | None = None
+    drive: str | None = None               # mpc.settings.DRIVE_STYLES (None: the scenario's settings)
     mass_kg: float | None = None
     #: SUMO input variant (``studies.variants``: dwell_s, offset_shift_s, demand_scale) and its folder
     variant: Mapping[str, Any] = field(default_factory=dict)
@@ -164,7 +165,8 @@ class RunRequest:
         if registry.is_peer(ctrl):
             for name, val in (("--horizon", self.horizon), ("--prediction", self.prediction),
                               ("--solver", self.solver), ("--solver-time-limit-ms", self.solver_time_limit_ms),
-                              ("--realtime", self.realtime or None), ("--workers", self.workers or None)):
+                              ("--realtime", self.realtime or None), ("--workers", self.workers or None),
+                              ("--drive", self.drive)):
                 if val is not None:
                     raise InputError(f"{name} has no meaning for the '{ctrl}' peer (SUMO drives the bus)")
         acc = fuel_accounting(self.start_stop, self.fuel_cutoff, self.restart_fuel_g)
@@ -185,6 +187,10 @@ class RunRequest:
                 raise InputError("--spat applies to the hmpc controller only (the baseline knows only the current phase)")
             if self.spat not in SPAT_CHOICES:
                 raise InputError(f"--spat must be 'full' or 'current', got {self.spat!r}")
+        if self.drive is not None:
+            from ..mpc.settings import with_drive_style
+
+            with_drive_style({}, self.drive)   # an unknown style: one line, before SUMO starts
         if self.out_dir is not None:
             set_("out_dir", Path(self.out_dir))
 
@@ -345,6 +351,9 @@ def prepare(request: RunRequest) -> PreparedRun:
                      "restart_fuel_g": accounting.restart_fuel_g}
         if request.spat is not None:
             overrides["spat"] = request.spat
+        from ..mpc.settings import with_drive_style
+
+        overrides = with_drive_style(overrides, request.drive)
     factory, settings = controller_factory(request, overrides, bus_params=request.bus_params)
     if settings is not None and settings.solver_mode == "realtime":   # said first, in notes.txt too
         scenario = dataclasses.replace(scenario, notes=(realtime_note(settings),) + tuple(scenario.notes))
@@ -362,7 +371,8 @@ def run_config(prep: PreparedRun) -> dict:
     r, s = prep.request, prep.settings
     cfg = {"command": r.command, "controller_name": r.controller, "horizon": prep.horizon,
            "solver_requested": r.solver, "solver_time_limit_ms": r.solver_time_limit_ms,
-           "settings": s.to_dict() if s is not None else None, "mass_kg": r.mass_kg, "workers": r.workers}
+           "settings": s.to_dict() if s is not None else None, "drive": r.drive, "mass_kg": r.mass_kg,
+           "workers": r.workers}
     cfg.update(r.run_config)
     if prep.variant_notes:
         cfg["variant_notes"] = list(prep.variant_notes)

@@ -52,6 +52,7 @@ class RunSpec:
     start_stop: str | None = None     # the fuel accounting's engine-stop policy (None: the default, off)
     spat: str | None = None           # hmpc only: "current" = the SPaT ablation
     buses: str | None = None          # run --buses: "all" | "line:ID[,ID]" (None: the scenario's buses)
+    drive: str | None = None          # MPCs only: run --drive (mpc.settings.DRIVE_STYLES)
 
     def argv(self, out_dir: Path) -> list[str]:
         a = [sys.executable, "-m", "sumo_eacc", "run", self.scenario, "--controller", self.controller,
@@ -59,7 +60,8 @@ class RunSpec:
         opts = [("--start-stop", self.start_stop), ("--until", self.until_s), ("--buses", self.buses)]
         if self.controller not in PEERS:   # the MPC's options
             opts[:0] = [("--horizon", self.horizon), ("--prediction", self.prediction), ("--solver", self.solver),
-                        ("--solver-time-limit-ms", self.solver_time_limit_ms), ("--spat", self.spat)]
+                        ("--solver-time-limit-ms", self.solver_time_limit_ms), ("--spat", self.spat),
+                        ("--drive", self.drive)]
         for flag, value in opts:
             if value is not None:
                 a += [flag, value if isinstance(value, str) else f"{value:g}"]
@@ -68,7 +70,7 @@ class RunSpec:
     def key(self) -> dict:
         d = asdict(self)
         d.pop("purpose")
-        for k in ("solver_time_limit_ms", "start_stop", "spat", "buses"):  # keys of runs made before these fields
+        for k in ("solver_time_limit_ms", "start_stop", "spat", "buses", "drive"):  # keys of runs made before these fields
             if d[k] is None:
                 d.pop(k)
         from ..provenance import code_digest

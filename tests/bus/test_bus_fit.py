@@ -133,3 +133,38 @@ def test_gear_table_matches_the_rule(any_model):
     v = np.concatenate([rng.uniform(0.0, 35.0, 4000), edges, edges - 1e-6, edges + 1e-6,
                         edges - 3e-9, edges + 3e-9, [0.0, 1e-12]])
     assert np.array_equal(any_model.gears_for_speeds(v), any_model._gears_by_rule(np.maximum(v, 0.0)))
+
+
+def test_kickdown_gear_delivers_the_acceleration_the_light_load_gear_cannot(any_model):
+    """Physical property of the kickdown gear: at full throttle the transmission holds the gear
+    that delivers the bus's acceleration limit (1 m/s², flat road), else its strongest gear; it
+    never has less traction than the light-load gear's F_t,max where it replaces that gear."""
+    from sumo_eacc.bus.gearbox import max_traction_N
+    from sumo_eacc.bus.resistance import aero_force_N, rolling_force_N
+
+    p = any_model.params
+    v = np.linspace(0.5, 14.0, 55)
+    kd = any_model.kickdown_gear(v, 1.0)
+    full = max_traction_N(p, any_model.engine, v)
+    need = rolling_force_N(p, 0.0) + aero_force_N(p, v) + p.equivalent_mass_kg * 1.0
+    got = full[kd, np.arange(v.size)]
+    assert np.all((got >= need - 1e-6) | (kd == np.argmax(full, axis=0)))
+    gears, kicked, limit = any_model.kickdown_gears(v, np.full(v.size, 1e9), 1.0)
+    rule = any_model.gears_for_speeds(v)
+    rule_limit = np.array([any_model.gears[int(g)].ft_max_N for g in rule])
+    assert np.all(limit[kicked] > rule_limit[kicked])
+    assert np.all(gears[~kicked] == rule[~kicked]) and np.all(limit[~kicked] == rule_limit[~kicked])
+    # a kicked-down step's limit is that gear's full load at v (the fit's F_t,max is its region's largest)
+    assert np.all(limit[kicked] <= full[gears, np.arange(v.size)][kicked] + 1e-6)
+    # above the 3->4 upshift of the light-load rule the 4th gear's 10.8 kN is what kickdown lifts
+    top = v > 7.0
+    assert kicked[top].all(), "a demand at the rule gear's limit kicks down above the last upshift"
+
+
+def test_kickdown_has_hysteresis(model):
+    v = np.full(4, 8.0)
+    limit = model.gears[int(model.gears_for_speeds(v[:1])[0])].ft_max_N
+    demand = np.array([0.96, 0.90, 0.90, 0.80]) * limit
+    was = np.array([False, False, True, True])
+    _, kicked, _ = model.kickdown_gears(v, demand, 1.0, kicked=was)
+    assert kicked.tolist() == [True, False, True, False]
