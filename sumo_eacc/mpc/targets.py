@@ -154,4 +154,29 @@ def red_aim(s: MPCSettings, light: spat.LightAhead, v: float, decided: bool = Fa
     shortest = v * v / (2.0 * s.max_brake_decel_mps2) + 0.5 * v * s.dt_s
     if light.current_state == "Y" and shortest > d:
         return None  # amber and no braking stops it before the line (any more): drive on
+    if shortest > d and green_whenever_reached(s, light, d, v):
+        return None  # no braking stops it before the line, and the light is green by then: drive on
     return min(d, max(aim, shortest))
+
+
+def green_whenever_reached(s: MPCSettings, light: spat.LightAhead, d: float, v: float) -> bool:
+    """A fixed-time light (``exact``) that is green at every time the bus can reach its line
+    ``d`` m ahead from v: from the earliest arrival (``max_accel_mps2``) to the latest
+    (``max_brake_decel_mps2``; never, if braking stops it first) in one green window.
+
+    Then a stop target for it is both impossible and needless. It came from the green wave's
+    0.5 s start margin: a bus at 7.4 m/s 2.4 m before a red that turned green 0.2 s later
+    arrived 0.13 s after the switch; the green wave found no speed, the stop target at the line
+    made the plan infeasible and the level-3 safe stop braked it at 4.5 m/s² (city_grid, C3,
+    ``--drive punctual``, bus2 at t = 302.8 s). The supervisor still holds the bus before
+    the line until the green (``Sensed.next_tls_green_in_s``)."""
+    if not light.exact or v <= 0.0:
+        return False
+    a, b = s.max_accel_mps2, s.max_brake_decel_mps2
+    early = (math.sqrt(v * v + 2.0 * a * d) - v) / a
+    disc = v * v - 2.0 * b * d
+    if disc < 0.0:
+        return False  # braking can still stop it before the line: the stop target is feasible
+    late = (v - math.sqrt(disc)) / b
+    w = light.window_at(early)
+    return w is not None and w.state == "G" and w.end_s > late
