@@ -17,6 +17,7 @@ import pandas as pd
 import pytest
 
 from sumo_eacc.cli import main
+from sumo_eacc.errors import InputError
 from sumo_eacc.studies import sweep
 
 UNTIL = 30
@@ -103,6 +104,19 @@ def test_run_id_stability():
         '"mass_kg":null,"offset_shift_s":null,"prediction":null,"scenario":"city_grid","seed":1,'
         '"solver":null,"solver_time_limit_ms":null,"until_s":100.0}')
     assert sweep.run_id(a) == "bc37c411b165"
+
+
+def test_drive_column_keeps_the_ids_of_studies_without_it():
+    """``drive`` (run --drive) joined the grid later: unset, it is not in the canonical form
+    (the golden id above holds); set, it names another run; the peers ignore it."""
+    a = {"scenario": "city_grid", "controller": "hmpc", "horizon": 8, "seed": 1, "until_s": 100.0}
+    assert sweep.run_id({**a, "drive": None}) == sweep.run_id(a) == "bc37c411b165"
+    assert sweep.run_id({**a, "drive": "punctual"}) not in (sweep.run_id(a), sweep.run_id({**a, "drive": "eco"}))
+    peer = {"scenario": "x", "controller": "sumo"}
+    assert sweep.run_id({**peer, "drive": "punctual"}) == sweep.run_id(peer)
+    assert sweep.reference_config({**a, "drive": "punctual"}, "sumo")["drive"] is None
+    with pytest.raises(InputError, match="drive"):
+        sweep.VALIDATORS["drive"]("drive", "fast")
 
 
 def test_int_and_float_spellings_give_one_id(tmp_path):

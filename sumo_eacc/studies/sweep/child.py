@@ -51,7 +51,7 @@ def request_for(meta: dict, tmp: Path, final: Path):
         scenario=meta["scenario_path"], controller=cfg["controller"], horizon=cfg["horizon"],
         prediction=cfg["prediction"], solver=cfg["solver"], solver_time_limit_ms=cfg["solver_time_limit_ms"],
         until_s=cfg["until_s"], seed=cfg["seed"], bus=None if selection else buses,
-        buses=buses if selection else None, mass_kg=cfg["mass_kg"],
+        buses=buses if selection else None, mass_kg=cfg["mass_kg"], drive=cfg.get("drive"),
         variant={k: cfg.get(k) for k in VARIANT_KEYS}, variant_dir=final.parent.parent / "variants" / meta["run_id"],
         out_dir=tmp, command=f"sumo-eacc sweep (run {meta['run_id']})",
         run_config={"sweep": {"run_id": meta["run_id"], "config": cfg, "study": meta.get("study"),

@@ -20,10 +20,14 @@ from pathlib import Path
 from ...errors import InputError, one_line
 from .. import registry
 from ..registry import CONTROLLERS, PEERS, PREDICTIONS  # noqa: F401 - the one registry
+from ...mpc.settings import DRIVE_STYLES
 
 # every run option, in column order; None = the scenario's / run command's default
 RUN_KEYS = ("scenario", "controller", "horizon", "prediction", "solver", "solver_time_limit_ms",
-            "until_s", "seed", "buses", "mass_kg", "dwell_s", "offset_shift_s", "demand_scale")
+            "until_s", "seed", "buses", "mass_kg", "dwell_s", "offset_shift_s", "demand_scale", "drive")
+#: keys added after studies were run: left out of a run's id while unset, so the ids (and the
+#: finished runs) of those studies stay valid
+LATER_KEYS = ("drive",)
 #: options a SUMO peer ignores (None in its canonical config)
 MPC_ONLY = tuple(k for k in registry.MPC_ONLY_OPTIONS if k in RUN_KEYS)
 DEFAULTS = {"controller": "hmpc", "seed": 42}
@@ -109,6 +113,7 @@ VALIDATORS = {
     "dwell_s": lambda k, v: _num(k, v, lo=0, hi=3600),
     "offset_shift_s": lambda k, v: _num(k, v, lo=-3600, hi=3600),
     "demand_scale": lambda k, v: _num(k, v, lo=0, hi=20, lo_open=True),
+    "drive": _choice(tuple(DRIVE_STYLES)),
 }
 assert set(VALIDATORS) == set(RUN_KEYS)
 
@@ -129,7 +134,11 @@ def canonical(config: dict) -> dict:
 
 
 def canonical_json(config: dict) -> str:
-    return json.dumps(canonical(config), sort_keys=True, separators=(",", ":"), allow_nan=False)
+    c = canonical(config)
+    for k in LATER_KEYS:
+        if c[k] is None:
+            del c[k]
+    return json.dumps(c, sort_keys=True, separators=(",", ":"), allow_nan=False)
 
 
 def run_id(config: dict) -> str:
