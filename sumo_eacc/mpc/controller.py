@@ -301,15 +301,9 @@ class MPCController:
         demand = np.zeros(N)
         kicked = np.zeros(N, bool)
         if self.prev_plan is not None:
-            tail = 1000.0 * np.asarray(self.prev_plan.traction_kN[self.plan_age + 1:], float)[:N]
-            demand[: tail.size] = tail
-            if tail.size and tail.size < N:
-                demand[tail.size:] = tail[-1]
+            demand = 1000.0 * _shifted(self.prev_plan.traction_kN, self.plan_age + 1, N, 0.0)
             if self.prev_kicked is not None:
-                old = np.asarray(self.prev_kicked[self.plan_age + 1:], bool)[:N]
-                kicked[: old.size] = old
-                if old.size and old.size < N:
-                    kicked[old.size:] = old[-1]
+                kicked = _shifted(self.prev_kicked, self.plan_age + 1, N, False).astype(bool)
         a_max, dt = self.settings.max_accel_mps2, self.settings.dt_s
         gears, kicked, ft_max_N = self.model.kickdown_gears(prev_v[:-1], demand, a_max, kicked=kicked,
                                                             v_end_mps=prev_v[1:] + a_max * dt)
@@ -568,6 +562,13 @@ class MPCController:
         brake = np.full(N, self.const.m_eq_t * decel)
         return Plan(vs, np.zeros(N), brake, np.ones(N) if not self.switching else np.zeros(N),
                     np.full(N + 1, inst.d0_m), np.full(N + 1, inst.s0_m), status="safe-stop")
+
+
+def _shifted(values, start: int, n: int, empty) -> np.ndarray:
+    """``values[start:]`` as n entries: cut, or padded with its last entry (``empty`` if none)."""
+    tail = np.asarray(values)[start:][:n]
+    pad = tail[-1] if tail.size else empty
+    return np.concatenate([tail, np.full(n - tail.size, pad, dtype=tail.dtype if tail.size else None)])
 
 
 def make_controller(formulation: str, **settings_kw) -> MPCController:
