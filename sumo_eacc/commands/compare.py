@@ -77,6 +77,8 @@ def main(args) -> int:
                       start_stop=args.start_stop, buses=args.buses, seed=seed, drive=args.drive)
     from ..studies.compare import network_markdown, schedule_markdown, trip_time_markdown
 
+    if args.drive is not None:
+        print(f"driving style of the MPCs: {args.drive}")
     print(markdown_table(res["rows"]))
     for line in network_markdown(res["rows"]) + schedule_markdown(res["rows"]) + trip_time_markdown(res["rows"]):
         print(line)

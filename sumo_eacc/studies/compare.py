@@ -391,7 +391,8 @@ def run_compare(scenario_arg: str, controllers: list[str], out_dir: Path, horizo
     prov = versions(with_solvers=True)   # of this process: reused runs have the same code digest
     md = [f"# {scenario.name}: {', '.join(controllers)}", "",
           f"Scenario `{scenario.source}`; until {until_s if until_s is not None else scenario.until_s:g} s; "
-          f"horizon {horizon or 'default (8)'}; seed {seed}; buses {buses or 'of the scenario'}; "
+          f"horizon {horizon or 'default (8)'}; driving style of the MPCs {drive or 'eco (default)'}; "
+          f"seed {seed}; buses {buses or 'of the scenario'}; "
           f"savings relative to **{reference}** "
           "(engine-model fuel per km; HBEFA4 = SUMO's own fuel model on the same trace), computed only "
           "between runs whose every bus completed its route.", "",
@@ -419,7 +420,8 @@ def run_compare(scenario_arg: str, controllers: list[str], out_dir: Path, horizo
     atomic_write(out_dir / "compare.md", "\n".join(md) + "\n")
     atomic_write(out_dir / "compare.csv", csv_text(rows, CSV_COLUMNS))
     result = {"scenario": scenario.name, "controllers": controllers, "reference": reference,
-              "horizon": horizon, "until_s": until_s, "seed": seed, "buses": buses, "rows": rows, "failed": failed,
+              "horizon": horizon, "drive": drive, "until_s": until_s, "seed": seed, "buses": buses, "rows": rows,
+              "failed": failed,
               "runs": {s.name: str(outcomes[s.name].out_dir) for s in specs if s.name in outcomes},
               "figures": [p.name for p in files], "notes": notes, "versions": prov}
     write_json(out_dir / "compare.json", result, default=str)

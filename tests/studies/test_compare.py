@@ -67,6 +67,11 @@ def test_runspec_argv_drops_mpc_options_for_peers(tmp_path):
     b = RunSpec("h", "paper_corridor", "hmpc", horizon=15, prediction="ftmpc").argv(tmp_path)
     assert b[b.index("--horizon") + 1] == "15" and b[b.index("--prediction") + 1] == "ftmpc"
     assert b[:3] == [sys.executable, "-m", "sumo_eacc"]
+    c = RunSpec("h", "paper_corridor", "hmpc", drive="punctual").argv(tmp_path)
+    assert c[c.index("--drive") + 1] == "punctual"
+    assert "--drive" not in RunSpec("s", "paper_corridor", "sumo", drive="punctual").argv(tmp_path)
+    # a spec without a style keeps the key of runs made before --drive (they are reused)
+    assert "drive" not in RunSpec("h", "paper_corridor", "hmpc").key()
 
 
 def _done(**kw):
@@ -186,6 +191,8 @@ def test_progress_line_is_rounded_and_says_na():
     (["compare", "paper_corridor", "--controllers", "sumo", "--until", "-5", "--out", "X"], "--until"),
     (["compare", "paper_corridor", "--controllers", "sumo,sumo", "--out", "X"], "twice"),
     (["compare", "paper_corridor", "--controllers", "hmpc", "--solver", "NOPE", "--out", "X"], "unknown solver"),
+    (["compare", "paper_corridor", "--controllers", "hmpc,sumo", "--drive", "fast", "--out", "X"], "--drive must be"),
+    (["run", "paper_corridor", "--controller", "sumo", "--drive", "punctual", "--out", "X"], "--drive has no meaning"),
 ])
 def test_bad_input_is_one_line_exit_2(argv, needle, capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
