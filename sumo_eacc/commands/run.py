@@ -48,7 +48,7 @@ def add_arguments(parser):
                              "or 'current' phase of the next light only (the SPaT ablation)")
     parser.add_argument("--drive", default=None, metavar="eco|punctual",
                         help="driving style of the MPCs: 'eco' (default, the paper's HMPC) or 'punctual': planned stops "
-                             "at 3 m/s², 10x the speed-tracking weight, kickdown launches, green-wave arrivals down to "
+                             "at 2.5 m/s², 10x the speed-tracking weight, kickdown launches, green-wave arrivals down to "
                              "0.5 s before the amber; SUMO's driver's trip time for more fuel (docs/studies.md)")
     parser.add_argument("--until", default=None, metavar="S", help="simulation end time in s (default: scenario)")
     grp = parser.add_mutually_exclusive_group()

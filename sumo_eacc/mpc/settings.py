@@ -187,13 +187,14 @@ class MPCSettings:
 
 #: Driving styles (``sumo-eacc run/compare --drive``): MPCSettings overrides on top of the
 #: scenario's [controller] block. "eco" is the default HMPC (our reading of the paper).
-#: "punctual" drives for SUMO's driver's trip time at the price of fuel: planned stops at the
-#: brake limit (3 m/s², SUMO's driver 3.5), ten times the speed-tracking weight ζ6, kickdown
-#: launches and green-wave arrivals down to 0.5 s before the amber (docs/studies.md, *Trip
-#: time over the phase of the lights*; issue 15 item 5).
+#: "punctual" drives for SUMO's driver's trip time at the price of fuel: planned stops at
+#: 2.5 m/s² (the brake limit is 3, SUMO's driver brakes at 3.5; at 3.0 the stop rows had no
+#: slack: 17 fallback steps on city_grid against 2, same trip times), ten times the
+#: speed-tracking weight ζ6, kickdown launches and green-wave arrivals down to 0.5 s before the
+#: amber (docs/studies.md, *Trip time over the phase of the lights*; issue 15 item 5).
 DRIVE_STYLES = {
     "eco": {},
-    "punctual": {"comfort_decel_mps2": 3.0, "weights": {"speed_ref_mps2": 30.0},
+    "punctual": {"comfort_decel_mps2": 2.5, "weights": {"speed_ref_mps2": 30.0},
                  "gear_prediction": "kickdown", "green_wave_margin_s": 0.5},
 }
 

@@ -106,7 +106,14 @@ def stop_target(s: MPCSettings, switching: bool, obs: Observation, v_cap: float,
 def _tight(s: MPCSettings, light: spat.LightAhead, v: float) -> bool:
     """A stop for ``light`` needs more than the planned stops' comfortable deceleration: only then
     can braking comfortably turn the amber rule's ``could_stop`` false on the way, so only then is
-    the amber decision kept (``stop_target``)."""
+    the amber decision kept (``stop_target``). Planned stops at or above the amber rule's own
+    deceleration (``--drive punctual``: 2.5 m/s²) may brake late enough to turn it false from any
+    start, so then every decision to stop for an amber is kept: re-decided, a bus braking at
+    1.5-1.8 m/s² 14 m before an amber at 8 m/s drove on, and the supervisor, which keeps the
+    amber rule's first answer as the red-light monitor does, braked it at 6.3 m/s² (city_grid,
+    planned stops at 2.5 m/s², bus2 at D3, t = 339.2 s)."""
+    if s.comfort_decel_mps2 >= spat.COMFORT_DECEL_MPS2:
+        return True
     return max(light.distance_m, 0.0) < v * v / (2.0 * s.comfort_decel_mps2)
 
 

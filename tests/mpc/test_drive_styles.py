@@ -71,7 +71,7 @@ def test_drive_styles_merge_into_the_scenario_settings():
     assert out["weights"] == {"gap_m2": 2.0, "speed_ref_mps2": 30.0}
     assert out["gear_prediction"] == "kickdown" and out["green_wave_margin_s"] == 0.5
     s = MPCSettings().replace(**out)
-    assert s.weights.gap_m2 == 2.0 and s.weights.speed_ref_mps2 == 30.0 and s.comfort_decel_mps2 == 3.0
+    assert s.weights.gap_m2 == 2.0 and s.weights.speed_ref_mps2 == 30.0 and s.comfort_decel_mps2 == 2.5
     assert set(DRIVE_STYLES) == {"eco", "punctual"}
     with pytest.raises(InputError, match="--drive must be"):
         with_drive_style({}, "fast")
@@ -83,3 +83,17 @@ def test_drive_styles_merge_into_the_scenario_settings():
 def test_bad_settings_are_input_errors(kw, msg):
     with pytest.raises(InputError, match=msg):
         MPCSettings(**kw)
+
+
+@pytest.mark.parametrize("comfort, kept", [(1.5, False), (2.5, True)])
+def test_an_amber_stop_is_kept_when_planned_stops_brake_as_hard_as_the_amber_rule(comfort, kept):
+    """25 m before an amber at 8 m/s (1.28 m/s² stops it): with planned stops at 1.5 m/s² the
+    stop cannot get tighter than the amber rule's 2 m/s², so the decision is re-made each step;
+    with stops at 2.5 m/s² the MPC may brake late enough to turn the rule false on the way, so
+    the decision is kept (``targets._tight``), as the supervisor and the red-light monitor keep it."""
+    s = MPCSettings(formulation="hmpc", comfort_decel_mps2=comfort)
+    amber = spat.LightAhead("L", 25.0, (spat.SignalWindow(0.0, 3.0, "Y"), spat.SignalWindow(3.0, 1e9, "R")))
+    obs = Observation(0.0, 8.0, 0.0, np.array([0.0, 2000.0]), np.zeros(2), np.full(2, 13.9), lights=(amber,))
+    target, _, tag, decided = stop_target(s, True, obs, 13.9)
+    assert target is not None and target.kind == "red" and tag == "stop-red"
+    assert (decided == "L") is kept

@@ -18,7 +18,7 @@ def _red_then_green(d, green_at_s, exact=True):
                                      spat.SignalWindow(30.0, 1e9, "R")), exact=exact)
 
 
-@pytest.mark.parametrize("style", [{}, {"comfort_decel_mps2": 3.0, "gear_prediction": "kickdown",
+@pytest.mark.parametrize("style", [{}, {"comfort_decel_mps2": 2.5, "gear_prediction": "kickdown",
                                         "green_wave_margin_s": 0.5}])
 def test_green_before_the_bus_can_arrive_is_driven_through_not_a_safe_stop(style):
     """city_grid, --drive punctual, bus2 at t = 302.8 s: 7.38 m/s, 2.43 m before C3, red for
