@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..studies.registry import CONTROLLERS, DEFAULT_COMPARE, HORIZON_RANGE
+from ..studies.registry import CONTROLLERS, DEFAULT_COMPARE, HORIZON_RANGE, PEERS
 from ..errors import InputError
 
 
@@ -59,9 +59,13 @@ def main(args) -> int:
     if ref is not None and ref not in controllers:
         raise InputError(f"--reference {args.reference!r} is not among --controllers {','.join(controllers)}")
     fuel_accounting(args.start_stop)   # the policy names of bus.fuel (one rule with run)
-    from ..mpc.settings import with_drive_style
+    drive = None
+    if args.drive is not None:
+        from ..mpc.settings import drive_style_name
 
-    with_drive_style({}, args.drive)   # the style names of mpc.settings (one rule with run)
+        drive = drive_style_name(args.drive)   # the style names of mpc.settings (one rule with run)
+        if all(c in PEERS for c in controllers):
+            raise InputError(f"--drive has no meaning for {','.join(controllers)} (SUMO drives the bus)")
     if args.out is None:
         from ..scenario import load_scenario
 
@@ -74,11 +78,11 @@ def main(args) -> int:
 
     res = run_compare(args.scenario, controllers, out, horizon=horizon, reference=ref, until_s=until,
                       solver=args.solver, prediction=args.prediction, workers=workers, log=console.info,
-                      start_stop=args.start_stop, buses=args.buses, seed=seed, drive=args.drive)
+                      start_stop=args.start_stop, buses=args.buses, seed=seed, drive=drive)
     from ..studies.compare import network_markdown, schedule_markdown, trip_time_markdown
 
-    if args.drive is not None:
-        print(f"driving style of the MPCs: {args.drive}")
+    if any(c not in PEERS for c in controllers):
+        print(f"driving style of the MPCs: {drive or 'eco (default)'}")
     print(markdown_table(res["rows"]))
     for line in network_markdown(res["rows"]) + schedule_markdown(res["rows"]) + trip_time_markdown(res["rows"]):
         print(line)

@@ -137,6 +137,7 @@ def _budget_text(s: dict) -> str:
 def summary_table(s: dict) -> str:
     flags = attention(s)
     fleet = (s.get("n_buses") or 0) > 1
+    drive = (s.get("config") or {}).get("drive")
     rows = [
         ("buses", s.get("n_buses")),
         ("distance" + (" (all buses)" if fleet else ""), _fmt(s.get("distance_km"), " km", 3)),
@@ -158,6 +159,8 @@ def summary_table(s: dict) -> str:
         ("fallbacks", (s.get("fallbacks") or {}).get("total")),
         ("solve ms median/p95/max", "/".join(_fmt((s.get("solve_ms") or {}).get(k), "", 1) for k in ("median", "p95", "max"))),
     ]
+    if drive:   # MPC runs: eco (default) or punctual
+        rows.insert(1, ("driving style", drive))
     if s.get("lead"):
         rows.append(("lead fuel (bus model)", _fmt(s["lead"].get("fuel_g"), " g", 1)
                      + f" over {_fmt(s['lead'].get('distance_km'), ' km', 3)}"))

@@ -199,14 +199,20 @@ DRIVE_STYLES = {
 }
 
 
+def drive_style_name(drive: str) -> str:
+    """The style's name (case-insensitive, as the controller names), or an input error."""
+    name = str(drive).strip().lower()
+    if name not in DRIVE_STYLES:
+        raise InputError(f"--drive must be {' or '.join(repr(k) for k in DRIVE_STYLES)}, got {drive!r}")
+    return name
+
+
 def with_drive_style(overrides: dict, drive: str | None) -> dict:
     """``overrides`` with the style's settings on top (``weights`` merged key by key)."""
     if drive is None:
         return dict(overrides)
-    if drive not in DRIVE_STYLES:
-        raise InputError(f"--drive must be {' or '.join(repr(k) for k in DRIVE_STYLES)}, got {drive!r}")
     out = dict(overrides)
-    for key, value in DRIVE_STYLES[drive].items():
+    for key, value in DRIVE_STYLES[drive_style_name(drive)].items():
         if key == "weights":
             old = out.get("weights") or {}
             old = dataclasses.asdict(old) if dataclasses.is_dataclass(old) else dict(old)

@@ -188,9 +188,9 @@ class RunRequest:
             if self.spat not in SPAT_CHOICES:
                 raise InputError(f"--spat must be 'full' or 'current', got {self.spat!r}")
         if self.drive is not None:
-            from ..mpc.settings import with_drive_style
+            from ..mpc.settings import drive_style_name
 
-            with_drive_style({}, self.drive)   # an unknown style: one line, before SUMO starts
+            set_("drive", drive_style_name(self.drive))   # an unknown style: one line, before SUMO starts
         if self.out_dir is not None:
             set_("out_dir", Path(self.out_dir))
 
@@ -371,7 +371,8 @@ def run_config(prep: PreparedRun) -> dict:
     r, s = prep.request, prep.settings
     cfg = {"command": r.command, "controller_name": r.controller, "horizon": prep.horizon,
            "solver_requested": r.solver, "solver_time_limit_ms": r.solver_time_limit_ms,
-           "settings": s.to_dict() if s is not None else None, "drive": r.drive, "mass_kg": r.mass_kg,
+           "settings": s.to_dict() if s is not None else None,
+           "drive": (r.drive or "eco") if s is not None else None, "mass_kg": r.mass_kg,
            "workers": r.workers}
     cfg.update(r.run_config)
     if prep.variant_notes:

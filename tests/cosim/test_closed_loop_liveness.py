@@ -51,7 +51,7 @@ def test_corridor_hmpc_n8_completes_without_stalling(tmp_path, data):
 
 def test_city_grid_all_buses_hmpc_complete_the_line(tmp_path):
     s = run(tmp_path, "city_grid", "--controller", "hmpc", "--buses", "all")
-    assert s["n_buses"] == 3
+    assert s["n_buses"] == 3 and s["config"]["drive"] == "eco"   # the default driving style, recorded
     assert_live_and_complete(s, 5)
 
 

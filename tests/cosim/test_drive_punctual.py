@@ -27,7 +27,7 @@ def _run(tmp_path, scenario, *args, name):
 def test_punctual_trip_time_within_15_percent_of_sumos_driver(tmp_path, scenario, buses, stops):
     hmpc = _run(tmp_path, scenario, "--controller", "hmpc", "--drive", "punctual", *buses, name="hmpc")
     peer = _run(tmp_path, scenario, "--controller", "sumo", *buses, name="sumo")
-    assert hmpc["config"]["drive"] == "punctual"
+    assert hmpc["config"]["drive"] == "punctual" and peer["config"]["drive"] is None
     assert hmpc["config"]["settings"]["gear_prediction"] == "kickdown"
     assert hmpc["config"]["settings"]["green_wave_margin_s"] == 0.5
     peer_trip = {b["vehicle_id"]: b["trip_time_s"] for b in peer["buses"]}

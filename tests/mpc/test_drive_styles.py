@@ -75,6 +75,7 @@ def test_drive_styles_merge_into_the_scenario_settings():
     assert set(DRIVE_STYLES) == {"eco", "punctual"}
     with pytest.raises(InputError, match="--drive must be"):
         with_drive_style({}, "fast")
+    assert with_drive_style({}, " Punctual ") == with_drive_style({}, "punctual")   # as controller names
 
 
 @pytest.mark.parametrize("kw, msg", [({"gear_prediction": "auto"}, "gear_prediction"),

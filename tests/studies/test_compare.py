@@ -193,6 +193,8 @@ def test_progress_line_is_rounded_and_says_na():
     (["compare", "paper_corridor", "--controllers", "hmpc", "--solver", "NOPE", "--out", "X"], "unknown solver"),
     (["compare", "paper_corridor", "--controllers", "hmpc,sumo", "--drive", "fast", "--out", "X"], "--drive must be"),
     (["run", "paper_corridor", "--controller", "sumo", "--drive", "punctual", "--out", "X"], "--drive has no meaning"),
+    (["compare", "paper_corridor", "--controllers", "sumo,glosa", "--drive", "punctual", "--out", "X"],
+     "--drive has no meaning"),
 ])
 def test_bad_input_is_one_line_exit_2(argv, needle, capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)

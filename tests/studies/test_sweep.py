@@ -111,7 +111,8 @@ def test_drive_column_keeps_the_ids_of_studies_without_it():
     (the golden id above holds); set, it names another run; the peers ignore it."""
     a = {"scenario": "city_grid", "controller": "hmpc", "horizon": 8, "seed": 1, "until_s": 100.0}
     assert sweep.run_id({**a, "drive": None}) == sweep.run_id(a) == "bc37c411b165"
-    assert sweep.run_id({**a, "drive": "punctual"}) not in (sweep.run_id(a), sweep.run_id({**a, "drive": "eco"}))
+    assert sweep.run_id({**a, "drive": "eco"}) == sweep.run_id(a)   # eco is the default style
+    assert sweep.run_id({**a, "drive": "punctual"}) != sweep.run_id(a)
     peer = {"scenario": "x", "controller": "sumo"}
     assert sweep.run_id({**peer, "drive": "punctual"}) == sweep.run_id(peer)
     assert sweep.reference_config({**a, "drive": "punctual"}, "sumo")["drive"] is None

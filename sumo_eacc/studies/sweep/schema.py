@@ -130,6 +130,8 @@ def canonical(config: dict) -> dict:
             out[k] = None
     if out["buses"] is not None and out["buses"].lower() == "all":
         out["buses"] = "all"
+    if out["drive"] == "eco":   # the default style: the same run as no style (and its id)
+        out["drive"] = None
     return out
 
 
