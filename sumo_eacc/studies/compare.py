@@ -130,7 +130,7 @@ TABLE_COLUMNS = [
     ("distance_km", "distance [km]", 3),
     ("route_pct", "route [%]", 1),
     ("stalled_s", "stalled [s]", 1),
-    ("trip_time_s", "trip time [s]", 1),
+    ("trip_time_s", "trip time [s] (longest bus)", 1),
     ("stops_at_red", "stops at red", None),
     ("engine_off_time_s", "engine off [s]", 1),
     ("rms_jerk_mps3", "RMS jerk [m/s³]", 3),
