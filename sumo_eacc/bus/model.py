@@ -65,10 +65,14 @@ class BusModel:
         resist = rolling_force_N(p, grade_rad) + grade_force_N(p, grade_rad) + aero_force_N(p, v)
         return (ft - resist) / p.equivalent_mass_kg
 
+    def flat_traction_N(self, v_mps, accel_mps2: float):
+        """Traction for ``accel_mps2`` at v on a flat road: rolling + aero + m_eq·a."""
+        p = self.params
+        return rolling_force_N(p, 0.0) + aero_force_N(p, v_mps) + p.equivalent_mass_kg * float(accel_mps2)
+
     def light_load_N(self, v_mps):
         """Representative light traction at v: flat-road rolling + aero + m_eq·0.2 m/s²."""
-        p = self.params
-        return rolling_force_N(p, 0.0) + aero_force_N(p, v_mps) + p.equivalent_mass_kg * LIGHT_LOAD_ACCEL_MPS2
+        return self.flat_traction_N(v_mps, LIGHT_LOAD_ACCEL_MPS2)
 
     def gear_for_speed(self, v_mps: float) -> int:
         """Gear the rule picks at light load (see :meth:`light_load_N`), for MPC horizon steps.
@@ -103,11 +107,9 @@ class BusModel:
         """The gear an automatic selects at full throttle at v: the lowest-fuel gear that delivers
         the traction for ``accel_mps2`` on a flat road (the bus's acceleration limit), else the
         gear with the most traction there (vectorized, 0-based)."""
-        p = self.params
         v = np.maximum(np.asarray(v_mps, float), 0.0)
-        need = rolling_force_N(p, 0.0) + aero_force_N(p, v) + p.equivalent_mass_kg * float(accel_mps2)
-        g = self.gears_for(v, need)
-        strongest = np.argmax(max_traction_N(p, self.engine, v), axis=0)
+        g = self.gears_for(v, self.flat_traction_N(v, accel_mps2))
+        strongest = np.argmax(max_traction_N(self.params, self.engine, v), axis=0)
         return np.where(g >= 0, g, strongest).astype(int)
 
     def kickdown_gears(self, v_mps, demand_N, accel_mps2: float, kicked=None, v_end_mps=None):

@@ -242,9 +242,10 @@ class MPCController:
             # paper's model stands: rolling and uphill resistance at v = 0, so a standing bus
             # holds itself with traction and its engine stays on (as the accounting idles it).
             resist_kN = np.where(prev_v[:-1] < STANDSTILL_MPS, np.minimum(resist_kN, 0.0), resist_kN)
-        gears, kicked, ft_max_N = self._gears(prev_v)
+        gears, ft_max_N = self._gears(prev_v)
         g = gear_arrays(self.model.gears, gears)
-        g["ft_max_kN"] = ft_max_N / 1000.0
+        if ft_max_N is not None:   # kickdown: a kicked-down step's limit is its gear's full load
+            g["ft_max_kN"] = ft_max_N / 1000.0
 
         stop, v_ref, mode, self.amber_stop = stop_target(s, self.switching, obs, v_cap, self.amber_stop)
         leader = obs.leader
@@ -288,16 +289,15 @@ class MPCController:
             self._seed_cuts(inst, prev_v, g)
         return inst, mode, stop, float(min(v_ref, v_cap))
 
-    def _gears(self, prev_v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The gear of each horizon step at the previous plan's speeds: (0-based gears, kicked
-        down, traction limit [N]). ``gear_prediction = "light-load"``: the rule's gear and its
-        fit's F_t,max; ``"kickdown"``: kicked down where the previous plan's traction there
-        reached its gear's limit (``BusModel.kickdown_gears``; without a previous plan: the rule)."""
+    def _gears(self, prev_v: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+        """The gear of each horizon step at the previous plan's speeds: (0-based gears, traction
+        limit [N] or None for the gears' fitted F_t,max). ``gear_prediction = "light-load"``: the
+        rule's gear; ``"kickdown"``: kicked down where the previous plan's traction there reached
+        its gear's limit (``BusModel.kickdown_gears``; without a previous plan: the rule)."""
         N = self.horizon
         if self.settings.gear_prediction == "light-load":
-            gears = self.model.gears_for_speeds(prev_v[:-1])
-            self._kicked = np.zeros(N, bool)
-            return gears, self._kicked, np.array([self.model.gears[int(g)].ft_max_N for g in gears], float)
+            self._kicked = None
+            return self.model.gears_for_speeds(prev_v[:-1]), None
         demand = np.zeros(N)
         kicked = np.zeros(N, bool)
         if self.prev_plan is not None:
@@ -308,7 +308,7 @@ class MPCController:
         gears, kicked, ft_max_N = self.model.kickdown_gears(prev_v[:-1], demand, a_max, kicked=kicked,
                                                             v_end_mps=prev_v[1:] + a_max * dt)
         self._kicked = kicked
-        return gears, kicked, ft_max_N
+        return gears, ft_max_N
 
     def _gap_relief(self, v0: float, d0: float, vp: np.ndarray, resist_kN: np.ndarray,
                     leader: LeaderObs | None = None) -> np.ndarray | None:
