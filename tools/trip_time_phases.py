@@ -29,6 +29,8 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
+from sumo_eacc.studies.network import reds_stood_only_by  # noqa: E402 - after the path
+
 
 def _read(path: Path) -> dict | None:
     try:
@@ -89,7 +91,7 @@ def table(pairs: dict, bound_pct: float) -> tuple[list[str], list[dict], bool]:
                 dr = r["parts"]["red_light"] - q["parts"]["red_light"]
                 d_moving.append(dm)
                 d_red.append(dr)
-                passed = [k for k, v in r["red_by_light"].items() if v and not q["red_by_light"].get(k)]
+                passed = list(reds_stood_only_by(r["red_by_light"], q["red_by_light"]))
                 missed += bool(passed)
                 where = (f"; moving {dm:+.1f} s, at red {dr:+.1f} s"
                          + (f", stood at red where the reference did not: {', '.join(passed)}" if passed else ""))

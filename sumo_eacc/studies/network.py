@@ -94,14 +94,17 @@ def schedule_columns(peer: dict | None, other: dict | None) -> dict:
             "schedule_stops_matched": d["stops_matched"]}
 
 
-def _round(x: float) -> float:
-    return float(f"{x:.9g}")   # the precision of summary.json: no float noise in compare.json
+def reds_stood_only_by(mine: dict, theirs: dict) -> dict:
+    """The lights of ``mine`` (``red_light_s_by_light``: light -> s standing at its red) at which
+    ``theirs`` never stood at red: the reds one driver met and the other passed."""
+    return {k: v for k, v in (mine or {}).items() if k and v and not (theirs or {}).get(k)}
 
 
 def trip_time_against(peer: dict, other: dict) -> dict:
     """Trip time and its parts of ``other``'s buses against the ``peer`` run's same bus (module
     doc); summaries (``summary.json``) with ``buses[i].trip_time_budget_s``. Buses that did not
     complete their route in either run are listed with ``complete`` False and no difference."""
+    from ..cosim.liveness import _f as _round   # the precision of summary.json: no float noise
     from ..cosim.trip_time import PARTS
 
     peer_buses = {b["vehicle_id"]: b for b in peer.get("buses") or []}
@@ -119,10 +122,9 @@ def trip_time_against(peer: dict, other: dict) -> dict:
             row["delta_s"] = _round(_num(b["trip_time_s"]) - _num(pb["trip_time_s"]))
             row["delta_pct"] = _round(100.0 * row["delta_s"] / _num(pb["trip_time_s"]))
             row["parts_delta_s"] = {p: _round((mine.get(p) or 0.0) - (theirs.get(p) or 0.0)) for p in PARTS}
-            peer_red = pb.get("red_light_s_by_light") or {}
-            my_red = b.get("red_light_s_by_light") or {}
-            row["red_passed_by_peer"] = {k: v for k, v in my_red.items() if k and not peer_red.get(k)}
-            row["red_passed_by_me"] = {k: v for k, v in peer_red.items() if k and not my_red.get(k)}
+            peer_red, my_red = pb.get("red_light_s_by_light"), b.get("red_light_s_by_light")
+            row["red_passed_by_peer"] = reds_stood_only_by(my_red, peer_red)
+            row["red_passed_by_me"] = reds_stood_only_by(peer_red, my_red)
         out.append(row)
     return {"buses": out}
 
